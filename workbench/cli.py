@@ -1,0 +1,220 @@
+"""The ``workbench`` command line.
+
+Every user-facing failure is a :class:`~workbench.errors.WorkbenchError`, printed as one
+line on stderr with exit code 2 and no traceback; nothing is written when a command
+fails (output files are written atomically, last).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import warnings
+from typing import Any
+
+import click
+from rich.console import Console
+from rich.table import Table
+
+from . import __version__
+from .aircraft import InputWarning
+from .analysis import ConditionAnalysis, analyse, analyse_condition
+from .database import embedded_ids, embedded_path, resolve_aircraft
+from .errors import InputError, WorkbenchError
+from .linear_model import LAT_OUTPUTS, LON_OUTPUTS
+from .modes import Mode
+from .results import dumps, results_document, write_json
+from .transfer import INPUT_AXIS, transfer_function
+
+__all__ = ["main", "cli"]
+
+EXIT_INPUT = 2
+
+
+def _console(stderr: bool = False) -> Console:
+    width = None if sys.stdout.isatty() else 200
+    return Console(stderr=stderr, width=width, highlight=False, soft_wrap=False)
+
+
+def _show_warning(message: Any, category: type[Warning], filename: str, lineno: int, file: Any = None, line: Any = None) -> None:
+    if issubclass(category, InputWarning):
+        click.echo(f"warning: {message}", err=True)
+    else:  # library warnings are not the user's business unless debugging
+        if os.environ.get("WORKBENCH_DEBUG"):
+            click.echo(f"warning: {category.__name__}: {message}", err=True)
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="workbench")
+def cli() -> None:
+    """Flying-qualities certification workbench."""
+
+
+# ------------------------------------------------------------------------- list
+
+
+@cli.command("list")
+def list_cmd() -> None:
+    """List the embedded aircraft."""
+    table = Table("id", "name", "class", "conditions", "source", box=None, pad_edge=False)
+    for aid in embedded_ids():
+        ac = resolve_aircraft(str(embedded_path(aid)))
+        table.add_row(ac.id, ac.name, ac.klass, ", ".join(c.id for c in ac.conditions), ac.source)
+    _console().print(table)
+
+
+# ------------------------------------------------------------------------ modes
+
+
+def _f(x: float | None, fmt: str = ".4g") -> str:
+    return "–" if x is None or not math.isfinite(x) else format(x, fmt)
+
+
+def _osc(m: Mode | None) -> tuple[str, str]:
+    if m is None:
+        return "–", "–"
+    if m.form == "real_pair":
+        taus = "/".join(_f(-1 / e.real if e.real else None, ".3g") for e in m.eigenvalues)
+        return f"split τ {taus} s", _f(m.zeta)
+    return _f(m.wn), _f(m.zeta)
+
+
+def _real(m: Mode | None) -> str:
+    if m is None:
+        return "–"
+    if m.time_to_double is not None:
+        return f"T2 {_f(m.time_to_double, '.3g')} (div.)"
+    return _f(m.tau, ".4g")
+
+
+def _mode_row(ca: ConditionAnalysis) -> list[str]:
+    lon = ca.modes.get("longitudinal")
+    lat = ca.modes.get("lateral")
+    sp = _osc(lon.get("short_period") if lon else None)
+    ph = _osc(lon.get("phugoid") if lon else None)
+    dr = _osc(lat.get("dutch_roll") if lat else None)
+    if lat and lat.get("roll_spiral"):
+        rs = lat.modes["roll_spiral"]
+        roll, spiral = f"coupled ωn {_f(rs.wn)} ζ {_f(rs.zeta)}", "(coupled)"
+    else:
+        roll = _real(lat.get("roll") if lat else None)
+        spiral = _real(lat.get("spiral") if lat else None)
+    if lon is None:
+        sp = ph = ("n/e", "n/e")
+    if lat is None:
+        dr, roll, spiral = ("n/e", "n/e"), "n/e", "n/e"
+    return [ca.aircraft.id, ca.condition.id, ca.condition.phase, *sp, *ph, *dr, roll, spiral]
+
+
+def modes_table(analyses: list[ConditionAnalysis]) -> Table:
+    table = Table(box=None, pad_edge=False, title_justify="left")
+    for col in (
+        "aircraft", "cond", "phase",
+        "SP ωn rad/s", "SP ζ", "Ph ωn rad/s", "Ph ζ", "DR ωn rad/s", "DR ζ",
+        "roll τ s", "spiral τ s",
+    ):
+        table.add_column(col, justify="left" if col in ("aircraft", "cond", "phase") else "right")
+    for ca in analyses:
+        table.add_row(*_mode_row(ca))
+    return table
+
+
+@cli.command("modes")
+@click.argument("aircraft", nargs=-1)
+@click.option("--all", "all_", is_flag=True, help="Every embedded aircraft.")
+def modes_cmd(aircraft: tuple[str, ...], all_: bool) -> None:
+    """Table of the modes of AIRCRAFT (ids or files), or of the whole database."""
+    names = list(aircraft) + (embedded_ids() if all_ or not aircraft else [])
+    analyses: list[ConditionAnalysis] = []
+    for name in names:
+        analyses.extend(analyse(resolve_aircraft(name)))
+    con = _console()
+    con.print(modes_table(analyses))
+    notes = [
+        f"{ca.aircraft.id}/{ca.condition.id}: {n}"
+        for ca in analyses
+        for ms in ca.modes.values()
+        for n in ms.notes
+    ]
+    missing = [f"{ca.aircraft.id}/{ca.condition.id}: {r}" for ca in analyses for r in ca.not_evaluated.values()]
+    for line in notes + missing:
+        con.print(f"note: {line}")
+    con.print("τ: time constant; spiral T2: time to double amplitude (divergent); n/e: not evaluated")
+
+
+# ------------------------------------------------------------------------ check
+
+
+@cli.command("check")
+@click.argument("aircraft")
+@click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the results document here.")
+def check_cmd(aircraft: str, json_out: str | None) -> None:
+    """Evaluate AIRCRAFT (an embedded id or a file) and write the results JSON."""
+    ac = resolve_aircraft(aircraft)
+    doc = results_document(ac)
+    if json_out:
+        write_json(doc, json_out)
+        click.echo(f"wrote {json_out}: {len(doc['conditions'])} conditions")
+    else:
+        click.echo(dumps(doc), nl=False)
+
+
+# --------------------------------------------------------------------------- tf
+
+
+@cli.command("tf")
+@click.argument("aircraft")
+@click.option("--condition", "-c", required=True, help="Condition id.")
+@click.option("--input", "input_", required=True, type=click.Choice(sorted(INPUT_AXIS)))
+@click.option("--output", "output", required=True, type=click.Choice(sorted(set(LON_OUTPUTS + LAT_OUTPUTS))))
+@click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the transfer function here.")
+def tf_cmd(aircraft: str, condition: str, input_: str, output: str, json_out: str | None) -> None:
+    """Transfer function OUTPUT/INPUT of one condition (per rad of deflection)."""
+    ac = resolve_aircraft(aircraft)
+    fc = ac.condition(condition)
+    ca = analyse_condition(ac, fc)
+    axis = INPUT_AXIS[input_]
+    outputs = LON_OUTPUTS if axis == "longitudinal" else LAT_OUTPUTS
+    if output not in outputs:
+        raise WorkbenchError(f"--output {output} is not a {axis} output of --input {input_}; choose from {', '.join(outputs)}")
+    if axis not in ca.models:
+        raise InputError(f"cannot form {output}/{input_}: {ca.not_evaluated[axis]}", file=ac.path, condition=fc.id)
+    tf = transfer_function(ca.models[axis], input_, output)
+    d = {"aircraft": ac.id, "condition": fc.id, **tf.as_dict()}
+    from .results import _round  # the same rounding as the results document
+
+    d = _round(d)
+    if json_out:
+        write_json(d, json_out)
+    sf = d["standard_format"]
+    click.echo(f"{ac.id} {fc.id}: {output}/{input_} [{tf.units}]")
+    click.echo(f"  standard format: {sf['text']}")
+    click.echo("  num: " + " ".join(f"{c:.6g}" for c in tf.num))
+    click.echo("  den: " + " ".join(f"{c:.6g}" for c in tf.den))
+    click.echo(f"  gain (leading coefficients) {tf.gain:.6g}; dc gain {_f(tf.dc_gain, '.6g')}")
+    if json_out:
+        click.echo(f"wrote {json_out}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    warnings.showwarning = _show_warning
+    try:
+        cli.main(args=argv, prog_name="workbench", standalone_mode=False)
+    except WorkbenchError as exc:
+        click.echo(f"error: {exc}", err=True)
+        return EXIT_INPUT
+    except click.exceptions.Abort:
+        click.echo("aborted", err=True)
+        return 130
+    except click.ClickException as exc:
+        exc.show()
+        return EXIT_INPUT
+    except KeyboardInterrupt:
+        click.echo("interrupted", err=True)
+        return 130
+    return 0
+
+
+def entry() -> None:
+    sys.exit(main())

@@ -1,0 +1,360 @@
+"""Linear small-perturbation models of one flight condition, in canonical states.
+
+Either derivative form of the aircraft file (non-dimensional stability-axis ``aero``, or
+CR-2144/CR-96008 ``dimensional`` in body or stability axes) is turned into the same
+canonical state space, so that everything downstream (modes, transfer functions,
+metrics) is written once:
+
+- longitudinal ``x = [u, alpha, q, theta]``: airspeed perturbation (ft/s), angle of
+  attack (rad), pitch rate (rad/s), pitch attitude (rad); input ``[elevator]`` (rad);
+- lateral-directional ``x = [beta, p, r, phi]``: sideslip (rad), roll and yaw rate
+  about the *stability* axes (rad/s), and the bank angle ``phi`` of the *body* axes
+  (rad, what an attitude indicator shows); inputs ``[aileron, rudder]`` (rad).
+
+Body-axis models are transformed into these states by a similarity transformation
+(eigenvalues are unchanged); inertias given in body axes are rotated into the axes of
+the derivatives before use — forgetting this makes the 747's Dutch-roll damping 35 %
+low (aircraft-data.md, section 2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import control
+import numpy as np
+
+from .aircraft import Aircraft, FlightCondition, Inertia
+from .errors import InputError
+from .units import G0
+
+__all__ = [
+    "LinearModel",
+    "ModelError",
+    "longitudinal",
+    "lateral",
+    "LON_STATES",
+    "LAT_STATES",
+    "LON_OUTPUTS",
+    "LAT_OUTPUTS",
+]
+
+LON_STATES = ("u", "alpha", "q", "theta")
+LAT_STATES = ("beta", "p", "r", "phi")
+LON_OUTPUTS = ("u", "alpha", "theta", "q", "gamma", "nz")
+LAT_OUTPUTS = ("beta", "phi", "psi", "p", "r")
+
+OUTPUT_UNITS = {
+    "u": "ft/s",
+    "alpha": "rad",
+    "theta": "rad",
+    "q": "rad/s",
+    "gamma": "rad",
+    "nz": "g",
+    "beta": "rad",
+    "phi": "rad",
+    "psi": "rad",
+    "p": "rad/s",
+    "r": "rad/s",
+}
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    """x' = A x + B u in canonical states; ``extra_states`` follow the canonical ones."""
+
+    axis: str  # "longitudinal" | "lateral"
+    A: np.ndarray
+    B: np.ndarray
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    V: float
+    alpha0: float
+    gamma0: float
+    source: str  # "aero" | "dimensional/body" | "dimensional/stability"
+    assumptions: tuple[str, ...] = field(default=())
+
+    @property
+    def theta0(self) -> float:
+        return self.alpha0 + self.gamma0
+
+    def ss(self) -> control.StateSpace:
+        n = self.A.shape[0]
+        return control.ss(self.A, self.B, np.eye(n), np.zeros((n, self.B.shape[1])))
+
+    def output(self, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(A, B, C, D) of a model whose single output is ``name`` (see ``*_OUTPUTS``)."""
+        A, B = self.A, self.B
+        n = A.shape[0]
+        C = np.zeros((1, n))
+        D = np.zeros((1, B.shape[1]))
+        if name in self.states:
+            C[0, self.states.index(name)] = 1.0
+            return A, B, C, D
+        if self.axis == "longitudinal" and name == "gamma":
+            C[0, 3], C[0, 1] = 1.0, -1.0
+            return A, B, C, D
+        if self.axis == "longitudinal" and name == "nz":
+            # load factor normal to the flight path: n = V*gamma_dot/g = V(q - alpha_dot)/g
+            k = self.V / G0
+            C[0] = k * (np.eye(n)[2] - A[1])
+            D[0] = -k * B[1]
+            return A, B, C, D
+        if self.axis == "lateral" and name == "psi":
+            # heading of the body axes: psi_dot = r_body/cos(theta0), r_body = s p + c r
+            s, c = math.sin(self.alpha0), math.cos(self.alpha0)
+            row = np.zeros(n + 1)
+            row[1], row[2] = s / math.cos(self.theta0), c / math.cos(self.theta0)
+            Aa = np.zeros((n + 1, n + 1))
+            Aa[:n, :n] = A
+            Aa[n] = row
+            Ba = np.vstack([B, np.zeros((1, B.shape[1]))])
+            Ca = np.zeros((1, n + 1))
+            Ca[0, n] = 1.0
+            return Aa, Ba, Ca, np.zeros((1, B.shape[1]))
+        raise KeyError(name)
+
+
+def _require(fc: FlightCondition, ac: Aircraft, what: str) -> Inertia:
+    if fc.inertia is None:
+        raise InputError(f"missing required value (needed for {what})", file=ac.path, condition=fc.id, key="inertia")
+    return fc.inertia
+
+
+class ModelError(ValueError):
+    """The derivatives do not give a usable model (e.g. singular mass matrix)."""
+
+
+def _solve(E: np.ndarray, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    try:
+        return np.linalg.solve(E, A), np.linalg.solve(E, B)
+    except np.linalg.LinAlgError:
+        raise ModelError(
+            "the equations of motion are singular (e.g. U - Z_alphadot = 0 or 1 - Z_wdot = 0); check the derivatives"
+        ) from None
+
+
+# ------------------------------------------------------------------ longitudinal
+
+
+def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
+    d = fc.aero or {}
+    assert ac.cbar is not None
+    m, U, qS, c = fc.mass, fc.V, fc.qbar * ac.S, ac.cbar
+    Iyy = _require(fc, ac, "the longitudinal aero set").Iyy  # Iyy is the same in body and stability axes
+    th1 = fc.gamma0  # stability axes: the x axis is along the trim velocity
+    CL1, CD1 = d["CL"], d["CD"]
+    CLu = d.get("CL_u", fc.mach * d.get("CL_M", 0.0))
+    CDu = d.get("CD_u", fc.mach * d.get("CD_M", 0.0))
+    Cmu = d.get("Cm_u", fc.mach * d.get("Cm_M", 0.0))
+    assumptions = []
+    Xu = -qS * (CDu + 2 * CD1) / (m * U)
+    if "CTx_u" in d:
+        CTx1 = CD1 + fc.weight * math.sin(fc.gamma0) / qS  # X-force balance at trim
+        Xu += qS * (d["CTx_u"] + 2 * CTx1) / (m * U)
+    else:
+        assumptions.append("thrust independent of speed (no CTx_u given)")
+    Mu = qS * c * Cmu / (Iyy * U)  # trimmed: Cm1 = 0
+    if "CmT_u" in d:
+        Mu += qS * c * d["CmT_u"] / (Iyy * U)
+    Xa = -qS * (d["CD_alpha"] - CL1) / m
+    Zu = -qS * (CLu + 2 * CL1) / (m * U)
+    Za = -qS * (d["CL_alpha"] + CD1) / m
+    Zad = -qS * c * d["CL_alphadot"] / (2 * m * U)
+    Zq = -qS * c * d["CL_q"] / (2 * m * U)
+    Ma = qS * c * d["Cm_alpha"] / Iyy
+    Mad = qS * c * c * d["Cm_alphadot"] / (2 * Iyy * U)
+    Mq = qS * c * c * d["Cm_q"] / (2 * Iyy * U)
+    Xde = -qS * d.get("CD_de", 0.0) / m
+    Zde = -qS * d.get("CL_de", 0.0) / m
+    Mde = qS * c * d.get("Cm_de", 0.0) / Iyy
+    E = np.array([[1, 0, 0, 0], [0, U - Zad, 0, 0], [0, -Mad, 1, 0], [0, 0, 0, 1.0]])
+    A = np.array(
+        [
+            [Xu, Xa, 0.0, -G0 * math.cos(th1)],
+            [Zu, Za, U + Zq, -G0 * math.sin(th1)],
+            [Mu, Ma, Mq, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ]
+    )
+    B = np.array([[Xde], [Zde], [Mde], [0.0]])
+    A, B = _solve(E, A, B)
+    return LinearModel("longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions))
+
+
+def _trim_velocity(fc: FlightCondition, axes: str) -> tuple[float, float, float]:
+    """(U0, W0, theta0) of the derivative axes."""
+    if axes == "body":
+        return fc.V * math.cos(fc.alpha0), fc.V * math.sin(fc.alpha0), fc.theta0
+    return fc.V, 0.0, fc.gamma0
+
+
+def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
+    d = fc.dimensional or {}
+    axes = d["axes"]
+    U0, W0, th0 = _trim_velocity(fc, axes)
+    V = fc.V
+    assumptions: list[str] = []
+    udot = {k: d.get(k) for k in ("X_udot", "X_wdot", "Z_udot", "M_udot")}
+    if axes == "body" and all(v is None for v in udot.values()) and W0 != 0.0:
+        # The unsteady (downwash-lag) terms are a normal force and a moment that depend
+        # on alpha_dot = (U0 w_dot - W0 u_dot)/V^2, not on w_dot alone. Read the tabulated
+        # body-axis Z_wdot, M_wdot that way and the other body-axis acceleration
+        # derivatives follow (t = W0/U0 = tan alpha0): Z_udot = -t Z_wdot,
+        # M_udot = -t M_wdot, and, the normal force having a body-x component,
+        # X_wdot = -t Z_wdot, X_udot = t^2 Z_wdot. CR-2144 leaves these columns blank;
+        # without them the NT-33A FC1 phugoid damping is 2 % low (0.0929 against the
+        # published 0.0948).
+        t = W0 / U0
+        udot = {"X_udot": t * t * d["Z_wdot"], "X_wdot": -t * d["Z_wdot"], "Z_udot": -t * d["Z_wdot"], "M_udot": -t * d["M_wdot"]}
+        assumptions.append("w_dot derivatives act through alpha_dot (the u_dot and X terms follow from tan(alpha0))")
+    Xud, Xwd, Zud, Mud = (udot[k] or 0.0 for k in ("X_udot", "X_wdot", "Z_udot", "M_udot"))
+    E = np.array(
+        [
+            [1 - Xud, -Xwd, 0, 0],
+            [-Zud, 1 - d["Z_wdot"], 0, 0],
+            [-Mud, -d["M_wdot"], 1, 0],
+            [0, 0, 0, 1.0],
+        ]
+    )
+    A = np.array(
+        [
+            [d["X_u"], d["X_w"], d["X_q"] - W0, -G0 * math.cos(th0)],
+            [d["Z_u"], d["Z_w"], d["Z_q"] + U0, -G0 * math.sin(th0)],
+            [d["M_u"], d["M_w"], d["M_q"], 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ]
+    )
+    B = np.array([[d.get("X_de", 0.0)], [d.get("Z_de", 0.0)], [d.get("M_de", 0.0)], [0.0]])
+    A, B = _solve(E, A, B)
+    # [u, w, q, theta] -> [V, alpha, q, theta]: dV = (U0 u + W0 w)/V, dalpha = (U0 w - W0 u)/V^2
+    T = np.array(
+        [[U0 / V, W0 / V, 0, 0], [-W0 / V**2, U0 / V**2, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]]
+    )
+    return LinearModel(
+        "longitudinal",
+        T @ A @ np.linalg.inv(T),
+        T @ B,
+        LON_STATES,
+        ("elevator",),
+        V,
+        fc.alpha0,
+        fc.gamma0,
+        f"dimensional/{axes}",
+        tuple(assumptions),
+    )
+
+
+# ---------------------------------------------------------------------- lateral
+
+
+def _lat_equations(
+    fc: FlightCondition,
+    U0: float,
+    W0: float,
+    th0: float,
+    Y: tuple[float, float, float, float, float],
+    L: tuple[float, ...],
+    N: tuple[float, ...],
+    inertia: Inertia | None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Lateral model [beta, p, r, phi] in the derivative axes (phi of those axes).
+
+    Y = (Y_v [1/s], Y_p, Y_r [ft/s], Y_da, Y_dr [ft/s^2]); L, N = (beta, p, r, da, dr)
+    as angular accelerations. With ``inertia`` the L, N are unprimed and the Ixz
+    coupling is solved here; without it they are primed already.
+    """
+    V = fc.V
+    Yv, Yp, Yr, Yda, Ydr = Y
+    E = np.eye(4)
+    if inertia is not None:
+        E[1, 2] = -inertia.Ixz / inertia.Ixx
+        E[2, 1] = -inertia.Ixz / inertia.Izz
+    A = np.array(
+        [
+            [Yv, (Yp + W0) / V, (Yr - U0) / V, G0 * math.cos(th0) / V],
+            [L[0], L[1], L[2], 0.0],
+            [N[0], N[1], N[2], 0.0],
+            [0.0, 1.0, math.tan(th0), 0.0],
+        ]
+    )
+    B = np.array([[Yda / V, Ydr / V], [L[3], L[4]], [N[3], N[4]], [0.0, 0.0]])
+    return _solve(E, A, B)
+
+
+def _to_canonical_lat(fc: FlightCondition, A: np.ndarray, B: np.ndarray, axes: str) -> tuple[np.ndarray, np.ndarray]:
+    """Similarity transformation from the derivative axes to [beta, p_s, r_s, phi_body]."""
+    a, th, ga = fc.alpha0, fc.theta0, fc.gamma0
+    if axes == "body":
+        c, s = math.cos(a), math.sin(a)
+        T = np.array([[1, 0, 0, 0], [0, c, s, 0], [0, -s, c, 0], [0, 0, 0, 1.0]])
+    else:
+        # the stability-axis model's bank angle is that of the stability axes:
+        # phi_body = phi_stab * cos(gamma0) / cos(theta0)
+        T = np.diag([1.0, 1.0, 1.0, math.cos(ga) / math.cos(th)])
+    return T @ A @ np.linalg.inv(T), T @ B
+
+
+def _lat_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
+    d = fc.aero or {}
+    assert ac.b is not None
+    m, U, qS, b = fc.mass, fc.V, fc.qbar * ac.S, ac.b
+    inertia = _require(fc, ac, "the lateral aero set").rotated(fc.alpha0, "stability")
+    Y = (
+        qS * d["CY_beta"] / (m * U),
+        qS * b * d["CY_p"] / (2 * m * U),
+        qS * b * d["CY_r"] / (2 * m * U),
+        qS * d.get("CY_da", 0.0) / m,
+        qS * d.get("CY_dr", 0.0) / m,
+    )
+
+    def moment(prefix: str, I: float) -> tuple[float, ...]:
+        return (
+            qS * b * d[f"{prefix}_beta"] / I,
+            qS * b * b * d[f"{prefix}_p"] / (2 * I * U),
+            qS * b * b * d[f"{prefix}_r"] / (2 * I * U),
+            qS * b * d.get(f"{prefix}_da", 0.0) / I,
+            qS * b * d.get(f"{prefix}_dr", 0.0) / I,
+        )
+
+    L = moment("Cl", inertia.Ixx)
+    N = moment("Cn", inertia.Izz)
+    A, B = _lat_equations(fc, U, 0.0, fc.gamma0, Y, L, N, inertia)
+    A, B = _to_canonical_lat(fc, A, B, "stability")
+    notes = ()
+    if fc.inertia is not None and fc.inertia.axes == "body":
+        notes = ("body-axis inertias rotated into stability axes by the trim angle of attack",)
+    return LinearModel("lateral", A, B, LAT_STATES, ("aileron", "rudder"), U, fc.alpha0, fc.gamma0, "aero", notes)
+
+
+def _lat_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
+    d = fc.dimensional or {}
+    axes = d["axes"]
+    U0, W0, th0 = _trim_velocity(fc, axes)
+    Y = (d["Y_v"], d["Y_p"], d["Y_r"], d.get("Y_da", 0.0), d.get("Y_dr", 0.0))
+    L = (d["L_beta"], d["L_p"], d["L_r"], d.get("L_da", 0.0), d.get("L_dr", 0.0))
+    N = (d["N_beta"], d["N_p"], d["N_r"], d.get("N_da", 0.0), d.get("N_dr", 0.0))
+    inertia = None
+    notes: tuple[str, ...] = ()
+    if not d.get("primed"):
+        inertia = _require(fc, ac, "unprimed L, N").rotated(fc.alpha0, axes)
+        if fc.inertia is not None and fc.inertia.axes != axes:
+            notes = (f"{fc.inertia.axes}-axis inertias rotated into {axes} axes by the trim angle of attack",)
+    A, B = _lat_equations(fc, U0, W0, th0, Y, L, N, inertia)
+    A, B = _to_canonical_lat(fc, A, B, axes)
+    return LinearModel("lateral", A, B, LAT_STATES, ("aileron", "rudder"), fc.V, fc.alpha0, fc.gamma0, f"dimensional/{axes}", notes)
+
+
+def longitudinal(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
+    """The longitudinal model, or None when the condition has no longitudinal data."""
+    if not fc.has_longitudinal:
+        return None
+    return _lon_aero(ac, fc) if fc.aero is not None else _lon_dimensional(ac, fc)
+
+
+def lateral(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
+    """The lateral-directional model, or None when the condition has no lateral data."""
+    if not fc.has_lateral:
+        return None
+    return _lat_aero(ac, fc) if fc.aero is not None else _lat_dimensional(ac, fc)

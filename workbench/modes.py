@@ -1,0 +1,388 @@
+"""Mode identification: which eigenvalues are the short period, phugoid, Dutch roll …
+
+Eigenvalues are grouped into *units* (a complex-conjugate pair, or one real root) and
+the units are assigned to the classical modes by **participation factors**
+``p_ki = |v_ki w_ik|`` (right and left eigenvectors), which, unlike eigenvector
+magnitudes, do not depend on the units of the states. The short period lives in
+``alpha, q``, the phugoid in ``u, theta``, the Dutch roll in ``beta, r`` (or, degenerated
+into the "lateral phugoid", ``beta, phi``), the roll subsidence in ``p``, the spiral in
+``phi, r`` and a coupled roll-spiral oscillation in ``p, phi``. Every admissible assignment is scored
+(mean participation of each mode in its own states) and the best one wins; frequency
+order is not used except as a cross-check. This is what makes the hard cases come out
+right:
+
+- a short period (or phugoid) split into two real roots is reported as a ``real_pair``;
+- a coupled roll-spiral oscillation is reported as ``roll_spiral`` and no ``roll`` or
+  ``spiral`` is invented;
+- a short period coupled with the phugoid (relaxed static stability) is reported as a
+  ``third_oscillatory`` mode, and no short period or phugoid is invented;
+- an unstable Dutch roll keeps its name (negative damping), a degenerate one (two real
+  roots, the "lateral phugoid") is a ``real_pair``;
+- roots that live in states other than the canonical ones (actuators, washouts, extra
+  JSBSim states) and surplus oscillatory modes are reported as ``other_*`` modes.
+
+When the best and second-best assignments score within :data:`AMBIGUITY_MARGIN` of
+each other, the result carries a note saying so and why.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .linear_model import LinearModel
+
+__all__ = [
+    "Mode",
+    "ModeSet",
+    "identify",
+    "participation",
+    "mode_from_roots",
+    "modes_from_polynomial",
+    "AMBIGUITY_MARGIN",
+]
+
+AMBIGUITY_MARGIN = 0.05
+
+def _sum(*states: str):
+    return lambda p: sum(p.get(s, 0.0) for s in states)
+
+
+# How well a unit's participation vector p (state -> share) fits each named mode.
+_SCORERS = {
+    "short_period": _sum("alpha", "q"),
+    "phugoid": _sum("u", "theta"),
+    # short period and phugoid coupled (relaxed static stability): evenly mixed
+    "third_oscillatory": lambda p: 1.0 - abs(_sum("alpha", "q")(p) - _sum("u", "theta")(p)),
+    # a classical Dutch roll lives in sideslip and yaw rate; degenerated into the
+    # "lateral phugoid" it is a sideslip-bank oscillation
+    "dutch_roll": lambda p: max(_sum("beta", "r")(p), _sum("beta", "phi")(p)),
+    "roll": _sum("p"),
+    "spiral": _sum("phi", "r"),
+    "roll_spiral": _sum("p", "phi"),
+}
+# admissible shapes of each mode: "pair" (complex pair), "two" (two real roots), "one"
+_SHAPES = {
+    "short_period": ("pair", "two"),
+    "phugoid": ("pair", "two"),
+    "third_oscillatory": ("pair",),
+    "dutch_roll": ("pair", "two"),
+    "roll": ("one",),
+    "spiral": ("one",),
+    "roll_spiral": ("pair",),
+}
+# the sets of modes an axis may have; a set marked True must leave only real roots over
+_TARGETS: dict[str, tuple[tuple[tuple[str, ...], bool], ...]] = {
+    "longitudinal": ((("short_period", "phugoid"), False), (("third_oscillatory",), True)),
+    "lateral": ((("dutch_roll", "roll", "spiral"), False), (("dutch_roll", "roll_spiral"), False)),
+}
+
+
+def _clean(x: float) -> float:
+    return 0.0 if x == 0 else x
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode: its roots and the classical measures derived from them."""
+
+    name: str
+    form: str  # "oscillatory" | "real" | "real_pair"
+    eigenvalues: tuple[complex, ...]
+    participation: dict[str, float] = field(default_factory=dict)
+    eigenvector: tuple[complex, ...] | None = None  # right eigenvector (upper root), canonical states
+    note: str | None = None
+
+    @property
+    def stable(self) -> bool:
+        return all(e.real < 0 for e in self.eigenvalues)
+
+    @property
+    def wn(self) -> float | None:
+        if self.form == "oscillatory":
+            return abs(self.eigenvalues[0])
+        if self.form == "real_pair":
+            prod = self.eigenvalues[0].real * self.eigenvalues[1].real
+            return math.sqrt(prod) if prod > 0 else None
+        return None
+
+    @property
+    def zeta(self) -> float | None:
+        wn = self.wn
+        if wn is None or wn == 0:
+            return None
+        return -sum(e.real for e in self.eigenvalues[:2]) / (2 * wn)
+
+    @property
+    def sigma(self) -> float:
+        """Real part of the least stable root (1/s): growth rate of the envelope."""
+        return max(e.real for e in self.eigenvalues)
+
+    @property
+    def period(self) -> float | None:
+        if self.form != "oscillatory":
+            return None
+        return 2 * math.pi / abs(self.eigenvalues[0].imag)
+
+    @property
+    def tau(self) -> float | None:
+        """Time constant -1/lambda of a real root (negative when divergent)."""
+        if self.form != "real":
+            return None
+        lam = self.eigenvalues[0].real
+        return -1.0 / lam if lam != 0 else None
+
+    @property
+    def time_constant(self) -> float | None:
+        """Envelope time constant -1/sigma of the least stable root."""
+        s = self.sigma
+        return -1.0 / s if s != 0 else None
+
+    @property
+    def time_to_half(self) -> float | None:
+        s = self.sigma
+        return math.log(2) / -s if s < 0 else None
+
+    @property
+    def time_to_double(self) -> float | None:
+        s = self.sigma
+        return math.log(2) / s if s > 0 else None
+
+    def as_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {
+            "form": self.form,
+            "wn": self.wn,
+            "zeta": self.zeta,
+            "period": self.period,
+            "tau": self.tau,
+            "time_constant": self.time_constant,
+            "time_to_half": self.time_to_half,
+            "time_to_double": self.time_to_double,
+            "stable": self.stable,
+            "eigenvalues": [[_clean(e.real), _clean(e.imag)] for e in self.eigenvalues],
+            "participation": dict(sorted(self.participation.items())),
+        }
+        if self.form == "real_pair":
+            d["time_constants"] = [(-1.0 / e.real if e.real != 0 else None) for e in self.eigenvalues]
+        if self.note:
+            d["note"] = self.note
+        return d
+
+
+@dataclass(frozen=True)
+class ModeSet:
+    """The identified modes of one axis, plus notes on how they were identified."""
+
+    axis: str
+    modes: dict[str, Mode]
+    notes: tuple[str, ...] = ()
+    score: float = 0.0
+
+    def get(self, name: str) -> Mode | None:
+        return self.modes.get(name)
+
+
+def participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eigenvalues, right eigenvectors and participation matrix P[state, mode]."""
+    lam, V = np.linalg.eig(A)
+    W = np.linalg.inv(V)
+    P = np.abs(V * W.T)
+    P = P / P.sum(axis=0, keepdims=True)
+    return lam, V, P
+
+
+@dataclass(frozen=True)
+class _Unit:
+    idx: tuple[int, ...]  # eigenvalue indices (upper root first for a pair)
+    kind: str  # "pair" | "one"
+
+
+def _units(lam: np.ndarray) -> list[_Unit]:
+    scale = max(1.0, float(np.max(np.abs(lam)))) if lam.size else 1.0
+    tol = 1e-9 * scale
+    used: set[int] = set()
+    units: list[_Unit] = []
+    for i in np.argsort(-lam.imag, kind="stable"):
+        i = int(i)
+        if i in used:
+            continue
+        if lam[i].imag > tol:
+            # the conjugate partner: nearest eigenvalue to conj(lam[i]) not yet used
+            cands = [j for j in range(lam.size) if j not in used and j != i]
+            j = min(cands, key=lambda k: abs(lam[k] - np.conj(lam[i])))
+            used.update((i, j))
+            units.append(_Unit((i, j), "pair"))
+        elif abs(lam[i].imag) <= tol:
+            used.add(i)
+            units.append(_Unit((i,), "one"))
+    # order: by magnitude, for deterministic enumeration
+    units.sort(key=lambda u: (abs(lam[u.idx[0]]), lam[u.idx[0]].real))
+    return units
+
+
+def _unit_participation(P: np.ndarray, idx: tuple[int, ...], names: tuple[str, ...]) -> dict[str, float]:
+    return {s: float(np.mean([P[r, i] for i in idx])) for r, s in enumerate(names)}
+
+
+def _candidates(units: list[_Unit], shape: str) -> list[tuple[int, ...]]:
+    """Unit-index tuples that can form a mode of ``shape``."""
+    if shape == "pair":
+        return [(k,) for k, u in enumerate(units) if u.kind == "pair"]
+    if shape == "one":
+        return [(k,) for k, u in enumerate(units) if u.kind == "one"]
+    ones = [k for k, u in enumerate(units) if u.kind == "one"]
+    return list(itertools.combinations(ones, 2))
+
+
+def _assignments(units: list[_Unit], target: tuple[str, ...]):
+    """Every way of giving each mode in ``target`` disjoint units of an admissible shape."""
+
+    def rec(i: int, used: frozenset[int], acc: list[tuple[str, tuple[int, ...]]]):
+        if i == len(target):
+            yield list(acc)
+            return
+        name = target[i]
+        for shape in _SHAPES[name]:
+            for cand in _candidates(units, shape):
+                if used.isdisjoint(cand):
+                    acc.append((name, cand))
+                    yield from rec(i + 1, used | frozenset(cand), acc)
+                    acc.pop()
+
+    yield from rec(0, frozenset(), [])
+
+
+def mode_from_roots(name: str, roots: list[complex], **kw: Any) -> Mode:
+    """A Mode from its roots: a complex pair, one real root or two real roots."""
+    roots = sorted(roots, key=lambda e: (-e.imag, e.real))
+    if abs(roots[0].imag) > 0:  # one root of a pair, or both
+        return Mode(name, "oscillatory", (roots[0], roots[0].conjugate()), **kw)
+    if len(roots) == 2:
+        pair = tuple(sorted((complex(r.real, 0.0) for r in roots), key=lambda e: e.real))
+        return Mode(name, "real_pair", pair, **kw)
+    return Mode(name, "real", (complex(roots[0].real, 0.0),), **kw)
+
+
+def identify(model: LinearModel) -> ModeSet:
+    """Identify the classical modes of a longitudinal or lateral model."""
+    lam, V, P = participation(model.A)
+    names = model.states
+    canonical = {"longitudinal": ("u", "alpha", "q", "theta"), "lateral": ("beta", "p", "r", "phi")}[model.axis]
+    units = _units(lam)
+    canon_rows = [names.index(s) for s in canonical]
+    # roots living mostly in non-canonical states (actuators, washouts, engine...) are not airframe modes
+    airframe = [u for u in units if float(np.mean([P[canon_rows, i].sum() for i in u.idx])) >= 0.5]
+    extra = [u for u in units if u not in airframe]
+
+    scored = []
+    for target, only_reals_left in _TARGETS[model.axis]:
+        for assignment in _assignments(airframe, target):
+            taken = {k for _n, ks in assignment for k in ks}
+            if only_reals_left and any(u.kind == "pair" for k, u in enumerate(airframe) if k not in taken):
+                continue
+            s = [
+                _SCORERS[name](_unit_participation(P, tuple(i for k in ks for i in airframe[k].idx), names))
+                for name, ks in assignment
+            ]
+            scored.append((float(np.mean(s)), assignment))
+    notes: list[str] = []
+    if not scored:
+        notes.append(f"the {model.axis} roots do not form the classical modes; all are reported as other modes")
+        best_score, best = 0.0, []
+    else:
+        scored.sort(key=lambda t: -t[0])
+        best_score, best = scored[0]
+        if len(scored) > 1 and best_score - scored[1][0] < AMBIGUITY_MARGIN:
+            alt = ", ".join(f"{n}={_describe_units(airframe, ks, lam)}" for n, ks in scored[1][1])
+            notes.append(
+                f"identification ambiguous: the next-best assignment ({alt}) scores "
+                f"{scored[1][0]:.3f} against {best_score:.3f}; participation factors are too similar"
+            )
+
+    modes: dict[str, Mode] = {}
+    used: set[int] = set()
+    for name, ks in best:
+        idx = tuple(i for k in ks for i in airframe[k].idx)
+        used.update(ks)
+        modes[name] = _make_mode(name, idx, lam, V, P, names)
+    if "roll_spiral" in modes:
+        notes.append("roll and spiral roots have coalesced into a coupled roll-spiral oscillation")
+    if "third_oscillatory" in modes:
+        notes.append(
+            "short period and phugoid have coupled into a third oscillatory mode; "
+            "no classical short period or phugoid exists"
+        )
+    dr = modes.get("dutch_roll")
+    if dr is not None:
+        p = dr.participation
+        if p.get("beta", 0) + p.get("phi", 0) > p.get("beta", 0) + p.get("r", 0):
+            notes.append("the Dutch roll has degenerated into a lateral phugoid (a sideslip-bank oscillation)")
+        if dr.form == "real_pair":
+            notes.append("the Dutch roll is split into two real roots")
+    for name in ("short_period", "phugoid"):
+        if name in modes and modes[name].form == "real_pair":
+            notes.append(f"the {name.replace('_', ' ')} is split into two real roots")
+    if "short_period" in modes and "phugoid" in modes:
+        sp, ph = modes["short_period"], modes["phugoid"]
+        if _speed(sp) < _speed(ph):
+            notes.append("the short period is slower than the phugoid (assigned by participation, not frequency)")
+    if "roll" in modes and "spiral" in modes and _speed(modes["roll"]) < _speed(modes["spiral"]):
+        notes.append("the roll root is slower than the spiral root (assigned by participation)")
+    leftovers = [airframe[k] for k in range(len(airframe)) if k not in used] + extra
+    for n, u in enumerate(leftovers, start=1):
+        kind = "oscillatory" if u.kind == "pair" else "real"
+        modes[f"other_{kind}_{n}"] = _make_mode(f"other_{kind}_{n}", u.idx, lam, V, P, names)
+    return ModeSet(model.axis, modes, tuple(notes), best_score)
+
+
+def _speed(m: Mode) -> float:
+    return float(np.exp(np.mean([math.log(max(abs(e), 1e-300)) for e in m.eigenvalues])))
+
+
+def _describe_units(units: list[_Unit], ks: tuple[int, ...], lam: np.ndarray) -> str:
+    roots = [lam[i] for k in ks for i in units[k].idx[:1]]
+    return "/".join(f"{r.real:.4g}{r.imag:+.4g}j" if r.imag else f"{r.real:.4g}" for r in roots)
+
+
+def _make_mode(name: str, idx: tuple[int, ...], lam: np.ndarray, V: np.ndarray, P: np.ndarray, names: tuple[str, ...]) -> Mode:
+    part = _unit_participation(P, idx, names)
+    roots = [complex(lam[i]) for i in idx]
+    vec = None
+    upper = max(idx, key=lambda i: lam[i].imag)
+    v = V[:, upper]
+    k = int(np.argmax(np.abs(v)))
+    if abs(v[k]) > 0:
+        v = v / v[k] * abs(v[k]) / np.linalg.norm(v)  # deterministic phase: largest entry real positive
+        vec = tuple(complex(x) for x in v)
+    return mode_from_roots(name, roots, participation=part, eigenvector=vec)
+
+
+def modes_from_polynomial(den: list[float], axis: str = "longitudinal") -> ModeSet:
+    """Modes from a characteristic polynomial alone (no states, so no participation).
+
+    Used for transfer functions printed in textbooks. Identification is by frequency
+    order only, and the result says so: the faster pair is the short period (or the
+    Dutch roll), the slower the phugoid; for a lateral quartic with one pair and two real
+    roots, the faster real root is the roll mode.
+    """
+    roots = [complex(r) for r in np.roots(den)]
+    pairs = sorted((r for r in roots if r.imag > 0), key=abs)
+    reals = sorted((r for r in roots if r.imag == 0), key=abs)
+    note = "identified by frequency order only (no state information)"
+    modes: dict[str, Mode] = {}
+    if axis == "longitudinal" and len(pairs) == 2:
+        modes["phugoid"] = mode_from_roots("phugoid", [pairs[0]])
+        modes["short_period"] = mode_from_roots("short_period", [pairs[1]])
+    elif axis == "lateral" and len(pairs) == 1 and len(reals) == 2:
+        modes["dutch_roll"] = mode_from_roots("dutch_roll", [pairs[0]])
+        modes["spiral"] = mode_from_roots("spiral", [reals[0]])
+        modes["roll"] = mode_from_roots("roll", [reals[1]])
+    else:
+        for n, r in enumerate(pairs + reals, start=1):
+            modes[f"other_{n}"] = mode_from_roots(f"other_{n}", [r])
+        note += "; the roots do not have the classical pattern"
+    return ModeSet(axis, modes, (note,))

@@ -1,0 +1,119 @@
+"""The results document (public contract, DESIGN.md "Results"): building and writing it.
+
+The document is plain JSON-able data. Floats are rounded to :data:`SIGNIFICANT` digits
+and written with a fixed key order, so the same inputs give byte-identical files on any
+machine whose floating point agrees to that precision.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from . import __version__
+from .aircraft import Aircraft, FlightCondition
+from .analysis import AXES, ConditionAnalysis, analyse
+
+__all__ = ["results_document", "condition_results", "dumps", "write_json", "SIGNIFICANT", "quantity"]
+
+SIGNIFICANT = 7
+
+
+def _round(x: Any) -> Any:
+    if isinstance(x, bool) or x is None or isinstance(x, (str, int)):
+        return x
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            return None
+        return float(f"{x:.{SIGNIFICANT}g}") + 0.0  # + 0.0 turns -0.0 into 0.0
+    if isinstance(x, dict):
+        return {k: _round(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_round(v) for v in x]
+    if hasattr(x, "item"):  # numpy scalar
+        return _round(x.item())
+    raise TypeError(f"not JSON data: {type(x).__name__}")
+
+
+def quantity(value: float | None, unit: str) -> dict[str, Any]:
+    return {"value": value, "unit": unit}
+
+
+def _flight_condition(fc: FlightCondition) -> dict[str, Any]:
+    return {
+        "phase": fc.phase,
+        "category": fc.category,
+        "altitude": quantity(fc.altitude, "ft"),
+        "speed": quantity(fc.V, "ft/s"),
+        "mach": quantity(fc.mach, "dimensionless"),
+        "qbar": quantity(fc.qbar, "lbf/ft^2"),
+        "density": quantity(fc.rho, "slug/ft^3"),
+        "weight": quantity(fc.weight, "lbf"),
+        "mass": quantity(fc.mass, "slug"),
+        "alpha": quantity(math.degrees(fc.alpha0), "deg"),
+        "gamma": quantity(math.degrees(fc.gamma0), "deg"),
+    }
+
+
+def condition_results(ca: ConditionAnalysis) -> dict[str, Any]:
+    fc = ca.condition
+    modes: dict[str, Any] = {}
+    notes: list[str] = []
+    for axis in AXES:
+        if axis in ca.modes:
+            ms = ca.modes[axis]
+            modes.update({name: m.as_dict() for name, m in ms.modes.items()})
+            notes.extend(f"{axis}: {n}" for n in ms.notes)
+    return {
+        "id": fc.id,
+        "description": fc.description,
+        "flight_condition": _flight_condition(fc),
+        "derivatives": "aero" if fc.aero is not None else f"dimensional/{(fc.dimensional or {}).get('axes')}",
+        "estimated_inputs": list(fc.estimated),
+        "modes": modes,
+        "mode_notes": notes,
+        "not_evaluated": dict(ca.not_evaluated),
+        "assumptions": list(ca.assumptions),
+        "warnings": list(fc.warnings),
+        "metrics": {},
+        "findings": [],
+    }
+
+
+def results_document(ac: Aircraft, analyses: list[ConditionAnalysis] | None = None) -> dict[str, Any]:
+    analyses = analyses if analyses is not None else analyse(ac)
+    doc = {
+        "aircraft": ac.id,
+        "name": ac.name,
+        "class": ac.klass,
+        "basis": list(ac.basis),
+        "source": ac.source,
+        "input_sha256": ac.sha256,
+        "workbench_version": __version__,
+        "catalogue": {},
+        "conditions": [condition_results(ca) for ca in analyses],
+    }
+    return _round(doc)
+
+
+def dumps(doc: dict[str, Any]) -> str:
+    return json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False) + "\n"
+
+
+def write_json(doc: dict[str, Any], path: str | Path) -> None:
+    """Write atomically: a reader never sees a half-written file, a failure leaves none."""
+    path = Path(path)
+    text = dumps(doc)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
