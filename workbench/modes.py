@@ -15,7 +15,8 @@ right:
 - a coupled roll-spiral oscillation is reported as ``roll_spiral`` and no ``roll`` or
   ``spiral`` is invented;
 - a short period coupled with the phugoid (relaxed static stability) is reported as a
-  ``third_oscillatory`` mode, and no short period or phugoid is invented;
+  ``third_oscillatory`` mode beside a ``pitch_subsidence`` and a ``speed_subsidence`` root,
+  and no short period or phugoid is invented;
 - an unstable Dutch roll keeps its name (negative damping), a degenerate one (two real
   roots, the "lateral phugoid") is a ``real_pair``;
 - roots that live in states other than the canonical ones (actuators, washouts, extra
@@ -47,6 +48,8 @@ __all__ = [
 ]
 
 AMBIGUITY_MARGIN = 0.05
+#: a root is only given a classical name if the mode's participation score reaches this
+ADMISSIBLE = 0.5
 
 def _sum(*states: str):
     return lambda p: sum(p.get(s, 0.0) for s in states)
@@ -58,11 +61,14 @@ _SCORERS = {
     "phugoid": _sum("u", "theta"),
     # short period and phugoid coupled (relaxed static stability): evenly mixed
     "third_oscillatory": lambda p: 1.0 - abs(_sum("alpha", "q")(p) - _sum("u", "theta")(p)),
+    # ... and the two real roots left beside it
+    "pitch_subsidence": _sum("alpha", "q"),
+    "speed_subsidence": _sum("u", "theta"),
     # a classical Dutch roll lives in sideslip and yaw rate; degenerated into the
     # "lateral phugoid" it is a sideslip-bank oscillation
     "dutch_roll": lambda p: max(_sum("beta", "r")(p), _sum("beta", "phi")(p)),
     "roll": _sum("p"),
-    "spiral": _sum("phi", "r"),
+    "spiral": _sum("phi"),
     "roll_spiral": _sum("p", "phi"),
 }
 # admissible shapes of each mode: "pair" (complex pair), "two" (two real roots), "one"
@@ -70,6 +76,8 @@ _SHAPES = {
     "short_period": ("pair", "two"),
     "phugoid": ("pair", "two"),
     "third_oscillatory": ("pair",),
+    "pitch_subsidence": ("one",),
+    "speed_subsidence": ("one",),
     "dutch_roll": ("pair", "two"),
     "roll": ("one",),
     "spiral": ("one",),
@@ -77,7 +85,7 @@ _SHAPES = {
 }
 # the sets of modes an axis may have; a set marked True must leave only real roots over
 _TARGETS: dict[str, tuple[tuple[tuple[str, ...], bool], ...]] = {
-    "longitudinal": ((("short_period", "phugoid"), False), (("third_oscillatory",), True)),
+    "longitudinal": ((("short_period", "phugoid"), False), (("third_oscillatory", "pitch_subsidence", "speed_subsidence"), True)),
     "lateral": ((("dutch_roll", "roll", "spiral"), False), (("dutch_roll", "roll_spiral"), False)),
 }
 
@@ -239,7 +247,8 @@ def _candidates(units: list[_Unit], shape: str) -> list[tuple[int, ...]]:
 
 
 def _assignments(units: list[_Unit], target: tuple[str, ...]):
-    """Every way of giving each mode in ``target`` disjoint units of an admissible shape."""
+    """Every way of giving each mode in ``target`` disjoint units of an admissible shape,
+    or none (a mode no root fits is left out rather than forced)."""
 
     def rec(i: int, used: frozenset[int], acc: list[tuple[str, tuple[int, ...]]]):
         if i == len(target):
@@ -252,6 +261,7 @@ def _assignments(units: list[_Unit], target: tuple[str, ...]):
                     acc.append((name, cand))
                     yield from rec(i + 1, used | frozenset(cand), acc)
                     acc.pop()
+        yield from rec(i + 1, used, acc)
 
     yield from rec(0, frozenset(), [])
 
@@ -279,16 +289,25 @@ def identify(model: LinearModel) -> ModeSet:
     extra = [u for u in units if u not in airframe]
 
     scored = []
+    n_roots = sum(len(u.idx) for u in airframe) or 1
+    target_of: dict[int, tuple[str, ...]] = {}
     for target, only_reals_left in _TARGETS[model.axis]:
         for assignment in _assignments(airframe, target):
             taken = {k for _n, ks in assignment for k in ks}
             if only_reals_left and any(u.kind == "pair" for k, u in enumerate(airframe) if k not in taken):
                 continue
-            s = [
-                _SCORERS[name](_unit_participation(P, tuple(i for k in ks for i in airframe[k].idx), names))
-                for name, ks in assignment
-            ]
-            scored.append((float(np.mean(s)), assignment))
+            total = 0.0
+            for name, ks in assignment:
+                idx = tuple(i for k in ks for i in airframe[k].idx)
+                score = _SCORERS[name](_unit_participation(P, idx, names))
+                if score < ADMISSIBLE:
+                    break
+                total += score * len(idx)
+            else:
+                # share of the airframe roots explained, weighted by fit
+                if assignment:
+                    scored.append((total / n_roots, assignment))
+                    target_of[id(assignment)] = target
     notes: list[str] = []
     if not scored:
         notes.append(f"the {model.axis} roots do not form the classical modes; all are reported as other modes")
@@ -303,6 +322,14 @@ def identify(model: LinearModel) -> ModeSet:
                 f"{scored[1][0]:.3f} against {best_score:.3f}; participation factors are too similar"
             )
 
+    if best:
+        present = {name for name, _ks in best}
+        for name in target_of[id(best)]:
+            if name not in present:
+                notes.append(
+                    f"no root fits the {name.replace('_', ' ')} (participation below {ADMISSIBLE}); "
+                    "the unassigned roots are reported as other modes"
+                )
     modes: dict[str, Mode] = {}
     used: set[int] = set()
     for name, ks in best:
