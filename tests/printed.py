@@ -67,9 +67,7 @@ def propagated(path: Path, condition: str, quantity: Callable[[Aircraft], float]
     leaves: list[tuple[tuple[Any, ...], str]] = []
     _printed_leaves(root, (), leaves)
     leaves = [
-        (p, t)
-        for p, t in leaves
-        if (p[:2] == ("conditions", index) and p[2] not in ("id",)) or p[:1] == ("geometry",)
+        (p, t) for p, t in leaves if (p[:2] == ("conditions", index) and p[2] not in ("id",)) or p[:1] == ("geometry",)
     ]
     base = quantity(parse_aircraft(text, str(path)))
     total = 0.0  # sum of squares
@@ -90,12 +88,16 @@ def _table() -> str:
     """The per-value tolerance table of test_published_modes (TOLERANCES.md)."""
     import test_published_modes as t
 
-    rows = ["| aircraft | condition | quantity | published | computed | tolerance | of which inputs | source |", "|---|---|---|---|---|---|---|---|"]
+    rows = [
+        "| aircraft | condition | quantity | published | computed | tolerance | of which inputs | source |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for aircraft, cond, mode, what, printed, where in t.CASES:
         value, inputs = propagated(t.DB / f"{aircraft}.yaml", cond, t._measure(cond, mode, what))
         tol = half_unit(printed) + inputs
         name = f"{mode}.{'1/T' if what == 'inv_tau' else what}"
-        rows.append(f"| {aircraft} | {cond} | {name} | {printed} | {value:.5g} | {tol:.2g} ({tol / float(printed):.2%}) | {inputs:.2g} | {where} |")
+        share = f"{tol:.2g} ({tol / float(printed):.2%})"
+        rows.append(f"| {aircraft} | {cond} | {name} | {printed} | {value:.5g} | {share} | {inputs:.2g} | {where} |")
     return "\n".join(rows) + "\n"
 
 

@@ -29,7 +29,9 @@ scalars = st.one_of(
     st.integers(min_value=-(10**30), max_value=10**30),
     st.floats(allow_nan=True, allow_infinity=True),
     st.text(max_size=12),
-    st.sampled_from(["1e400", "-0", "12 ft", "3 m^2", "5 kg", "1/s", "nan deg", "0x10", "1 1/s", "2 lbf/deg", "1e-320"]),
+    st.sampled_from(
+        ["1e400", "-0", "12 ft", "3 m^2", "5 kg", "1/s", "nan deg", "0x10", "1 1/s", "2 lbf/deg", "1e-320"]
+    ),
 )
 values = st.one_of(scalars, st.lists(scalars, max_size=3), st.dictionaries(st.text(max_size=6), scalars, max_size=3))
 
@@ -101,9 +103,12 @@ def test_text_mutations(data):
 
 
 @settings(max_examples=150, deadline=None)
-@given(st.floats(allow_nan=False, allow_infinity=False), st.sampled_from(
-    ["X_u", "Z_w", "M_q", "Z_wdot", "M_wdot", "Y_v", "L_p", "N_r", "CL_alphadot", "Cm_q", "CL", "Cl_p", "CY_beta"]
-))
+@given(
+    st.floats(allow_nan=False, allow_infinity=False),
+    st.sampled_from(
+        ["X_u", "Z_w", "M_q", "Z_wdot", "M_wdot", "Y_v", "L_p", "N_r", "CL_alphadot", "Cm_q", "CL", "Cl_p", "CY_beta"]
+    ),
+)
 def test_extreme_derivative_values(x, key):
     src = yaml.safe_load(SOURCES["nt-33a"])
     for c in src["conditions"]:

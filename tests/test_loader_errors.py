@@ -42,21 +42,39 @@ CASES = {
     "comment only": ("# nothing here\n", ["nt-33a.yaml", "empty"]),
     "not a mapping": ("- a\n- b\n", ["nt-33a.yaml", "mapping"]),
     "scalar document": ("42\n", ["nt-33a.yaml", "mapping"]),
-    "unknown key with suggestion": (_sub("      M_q: -0.694", "      M_qq: -0.694"), ["'FC1'", "dimensional.M_qq", "unknown key", "did you mean 'M_q'"]),
+    "unknown key with suggestion": (
+        _sub("      M_q: -0.694", "      M_qq: -0.694"),
+        ["'FC1'", "dimensional.M_qq", "unknown key", "did you mean 'M_q'"],
+    ),
     "unknown top-level key": (_sub("name: Calspan NT-33A", "nmae: Calspan NT-33A"), ["'nmae'", "did you mean 'name'"]),
-    "unknown aero key": (_sub("      Cl_p: -0.57", "      Clp: -0.57"), ["'FC1-ND'", "aero.Clp", "did you mean 'Cl_p'"]),
+    "unknown aero key": (
+        _sub("      Cl_p: -0.57", "      Clp: -0.57"),
+        ["'FC1-ND'", "aero.Clp", "did you mean 'Cl_p'"],
+    ),
     "missing required top-level": (_sub("class: IV ", "# class: IV "), ["'class'", "missing required value"]),
     "missing stability derivative": (_sub("      M_q: -0.694\n", ""), ["'FC1'", "dimensional", "M_q"]),
     "missing aero stability derivative": (_sub("      Cn_r: -0.16\n", ""), ["'FC1-ND'", "aero", "Cn_r"]),
     "missing weight": (_sub("    weight: 11800 lbf\n", ""), ["'FC1'", "weight"]),
-    "missing trim": (_sub("    trim: {alpha: 2.2 deg, gamma: 0 deg}\n", "", 1), ["'FC1'", "'trim'", "missing required value"]),
+    "missing trim": (
+        _sub("    trim: {alpha: 2.2 deg, gamma: 0 deg}\n", "", 1),
+        ["'FC1'", "'trim'", "missing required value"],
+    ),
     "missing speed": (_sub("    speed: 228 ft/s\n    mach: 0.204\n", ""), ["'FC1'", "speed", "mach"]),
     "wrong dimension": (_sub("S: 234.8 ft^2", "S: 375 ft"), ["'geometry.S'", "dimension", "[length]"]),
-    "wrong dimension in condition": (_sub("    speed: 228 ft/s", "    speed: 228 ft"), ["'FC1'", "'speed'", "dimension"]),
-    "unparseable unit": (_sub("    altitude: 0 ft", "    altitude: 0 furlongz"), ["'FC1'", "'altitude'", "cannot parse"]),
+    "wrong dimension in condition": (
+        _sub("    speed: 228 ft/s", "    speed: 228 ft"),
+        ["'FC1'", "'speed'", "dimension"],
+    ),
+    "unparseable unit": (
+        _sub("    altitude: 0 ft", "    altitude: 0 furlongz"),
+        ["'FC1'", "'altitude'", "cannot parse"],
+    ),
     "nan": (_sub("      X_u: -0.0391", "      X_u: .nan"), ["'FC1'", "dimensional.X_u", "not a finite number"]),
     "inf": (_sub("      CL: 0.813", "      CL: .inf"), ["'FC1-ND'", "aero.CL", "not a finite number"]),
-    "text number": (_sub("      Z_w: -0.936", "      Z_w: minus point nine"), ["'FC1'", "dimensional.Z_w", "cannot parse"]),
+    "text number": (
+        _sub("      Z_w: -0.936", "      Z_w: minus point nine"),
+        ["'FC1'", "dimensional.Z_w", "cannot parse"],
+    ),
     "boolean number": (_sub("      Z_w: -0.936", "      Z_w: yes"), ["'FC1'", "dimensional.Z_w"]),
     "negative weight": (_sub("    weight: 11800 lbf", "    weight: -11800 lbf"), ["'FC1'", "'weight'", "positive"]),
     "zero mass": (_sub("    weight: 11800 lbf", "    mass: 0 slug"), ["'FC1'", "'mass'", "positive"]),
@@ -64,18 +82,36 @@ CASES = {
     "impossible inertia": (_sub("Ixz: 480}", "Ixz: 25000}"), ["'FC1'", "inertia", "Ixx*Izz"]),
     "duplicate condition": (_sub("  - id: FC1-ND", "  - id: FC1"), ["duplicate condition id 'FC1'"]),
     "unknown class": (_sub("class: IV ", "class: V "), ["'class'", "unknown MIL-F-8785C class 'V'"]),
-    "unknown phase": (_sub("    phase: PA", "    phase: PX"), ["'FC1'", "'phase'", "unknown MIL-F-8785C flight phase 'PX'", "did you mean 'PA'"]),
-    "no derivatives": (GOOD[: GOOD.index("    dimensional:")] + GOOD[GOOD.index("  - id: FC1-ND") :], ["'FC1'", "no derivatives"]),
-    "both derivative forms": (_sub("    dimensional:\n", GOOD[GOOD.index("    aero:\n") :] + "    dimensional:\n"), ["'FC1'", "not both"]),
+    "unknown phase": (
+        _sub("    phase: PA", "    phase: PX"),
+        ["'FC1'", "'phase'", "unknown MIL-F-8785C flight phase 'PX'", "did you mean 'PA'"],
+    ),
+    "no derivatives": (
+        GOOD[: GOOD.index("    dimensional:")] + GOOD[GOOD.index("  - id: FC1-ND") :],
+        ["'FC1'", "no derivatives"],
+    ),
+    "both derivative forms": (
+        _sub("    dimensional:\n", GOOD[GOOD.index("    aero:\n") :] + "    dimensional:\n"),
+        ["'FC1'", "not both"],
+    ),
     "unknown axes": (_sub("      axes: body\n", "      axes: wind\n"), ["'FC1'", "dimensional.axes", "'wind'"]),
     "primed missing": (_sub("      primed: true\n", ""), ["'FC1'", "dimensional.primed"]),
-    "basis unknown": (_sub("basis: [MIL-F-8785C", "basis: [MIL-F-8785D"), ["'basis", "MIL-F-8785D", "did you mean 'MIL-F-8785C'"]),
+    "basis unknown": (
+        _sub("basis: [MIL-F-8785C", "basis: [MIL-F-8785D"),
+        ["'basis", "MIL-F-8785D", "did you mean 'MIL-F-8785C'"],
+    ),
     "id not stem": (_sub("id: nt-33a", "id: nt33"), ["'id'", "stem"]),
     "conditions not a list": (GOOD[: GOOD.index("conditions:")] + "conditions: 5\n", ["'conditions'", "list"]),
-    "condition not a mapping": (GOOD[: GOOD.index("conditions:")] + "conditions:\n  - FC1\n", ["condition '#1'", "mapping"]),
+    "condition not a mapping": (
+        GOOD[: GOOD.index("conditions:")] + "conditions:\n  - FC1\n",
+        ["condition '#1'", "mapping"],
+    ),
     "alpha out of range": (_sub("trim: {alpha: 2.2 deg", "trim: {alpha: 95 deg", 1), ["'FC1'", "trim.alpha"]),
     "geometry cbar missing for aero": (_sub(", cbar: 6.72 ft}", "}"), ["'FC1-ND'", "geometry.cbar"]),
-    "starred side force wrong unit": (_sub("      Y_dr: 0.0295 1/s", "      Y_dr: 0.0295 ft"), ["'FC1'", "Y_dr", "1/s"]),
+    "starred side force wrong unit": (
+        _sub("      Y_dr: 0.0295 1/s", "      Y_dr: 0.0295 ft"),
+        ["'FC1'", "Y_dr", "1/s"],
+    ),
 }
 
 

@@ -175,12 +175,17 @@ def test_ambiguity_is_reported():
     # mix the states so both pairs live equally in all four states
     M = np.array([[1, 1, 1, 1], [1, -1, 1, -1], [1, 1, -1, -1], [1, -1, -1, 1]], dtype=float) / 2
     A = M @ A @ M.T
-    model = LinearModel("lateral", A, np.zeros((4, 2)), ("beta", "p", "r", "phi"), ("aileron", "rudder"), 200.0, 0.0, 0.0, "test")
+    model = LinearModel(
+        "lateral", A, np.zeros((4, 2)), ("beta", "p", "r", "phi"), ("aileron", "rudder"), 200.0, 0.0, 0.0, "test"
+    )
     ms = identify(model)
     assert any("ambiguous" in n for n in ms.notes), ms.notes
 
 
-@pytest.mark.parametrize("aircraft", ["boeing-747-100", "navion", "a-7a", "a-4d", "x-15", "f-4c", "boeing-747-roskam", "boeing-747-etkin-reid"])
+@pytest.mark.parametrize(
+    "aircraft",
+    ["boeing-747-100", "navion", "a-7a", "a-4d", "x-15", "f-4c", "boeing-747-roskam", "boeing-747-etkin-reid"],
+)
 def test_embedded_aircraft_identify_cleanly(aircraft):
     ac = load_aircraft(DB / f"{aircraft}.yaml")
     for fc in ac.conditions:

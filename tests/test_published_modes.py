@@ -95,7 +95,9 @@ def test_nt33a_inertias_must_be_rotated():
 
     from workbench.aircraft import Inertia
 
-    fake = dataclasses.replace(fc, inertia=Inertia("stability", *(getattr(fc.inertia, k) for k in ("Ixx", "Iyy", "Izz", "Ixz"))))
+    fake = dataclasses.replace(
+        fc, inertia=Inertia("stability", *(getattr(fc.inertia, k) for k in ("Ixx", "Iyy", "Izz", "Ixz")))
+    )
     unrotated = analyse_condition(ac, fake).mode("dutch_roll").zeta
     assert abs(rotated - 0.0609) < 0.0006
     assert abs(unrotated - 0.0394) < 0.0006

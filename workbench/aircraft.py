@@ -189,9 +189,7 @@ def _side_force_control(raw: Any) -> tuple[float, bool]:
         try:
             return to_internal(raw, "1/s"), True
         except UnitParseError:
-            raise ValueError(
-                f"{raw!r} must be ft/s^2 per rad, or 1/s per rad (CR-2144's starred Y*, per V)"
-            ) from None
+            raise ValueError(f"{raw!r} must be ft/s^2 per rad, or 1/s per rad (CR-2144's starred Y*, per V)") from None
 
 
 def _check_side_force(raw: Any) -> Any:
@@ -326,9 +324,7 @@ class ConditionModel(_Strict):
         if v not in PHASES:
             near = difflib.get_close_matches(v.upper(), PHASES, n=1, cutoff=0.5)
             hint = f" (did you mean {near[0]!r}?)" if near else ""
-            raise ValueError(
-                f"unknown MIL-F-8785C flight phase {v!r}{hint}; valid codes: {', '.join(PHASES)}"
-            )
+            raise ValueError(f"unknown MIL-F-8785C flight phase {v!r}{hint}; valid codes: {', '.join(PHASES)}")
         return v
 
     @field_validator("altitude")
@@ -548,9 +544,7 @@ def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
     for part in loc[:-1]:
         if isinstance(part, int) or model is None:
             continue
-        info = model.model_fields.get(part) or next(
-            (f for f in model.model_fields.values() if f.alias == part), None
-        )
+        info = model.model_fields.get(part) or next((f for f in model.model_fields.values() if f.alias == part), None)
         if info is None:
             return None
         ann = info.annotation
@@ -565,7 +559,7 @@ def _model_at(loc: tuple[Any, ...]) -> type[BaseModel] | None:
     return model
 
 
-def _describe(err: dict[str, Any], raw: dict[str, Any]) -> tuple[str | None, str, str]:
+def _describe(err: Any, raw: dict[str, Any]) -> tuple[str | None, str, str]:
     """Return (condition id, dotted key, message) for one pydantic error."""
     loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
     condition = None
@@ -683,10 +677,10 @@ def _post_validate(model: AircraftModel) -> None:
                 continue
             gap = _incomplete(block.model_dump(), spec)
             if gap:
-                raise _Invalid(i, ("conditions", i, name, gap[0]), f"{name}.{gap[0]}", gap[1])
+                raise _InvalidError(i, ("conditions", i, name, gap[0]), f"{name}.{gap[0]}", gap[1])
         d = c.dimensional
         if d is not None and d.has("lat") and d.primed is None:
-            raise _Invalid(
+            raise _InvalidError(
                 i,
                 ("conditions", i, "dimensional"),
                 "dimensional.primed",
@@ -696,10 +690,12 @@ def _post_validate(model: AircraftModel) -> None:
         if c.aero is not None:
             for axis, key, what in (("lon", "cbar", "longitudinal"), ("lat", "b", "lateral")):
                 if c.aero.has(axis) and getattr(model.geometry, key) is None:
-                    raise _Invalid(i, ("geometry",), f"geometry.{key}", f"missing required value (the {what} aero set needs it)")
+                    raise _InvalidError(
+                        i, ("geometry",), f"geometry.{key}", f"missing required value (the {what} aero set needs it)"
+                    )
 
 
-class _Invalid(Exception):
+class _InvalidError(Exception):
     def __init__(self, index: int, loc: tuple[Any, ...], key: str, message: str) -> None:
         self.index, self.loc, self.key, self.message = index, loc, key, message
 
@@ -740,15 +736,21 @@ def parse_aircraft(text: str, path: str = "<string>", stem: str | None = None) -
                 line = lines[loc[:n]]
                 break
         raise InputError(msg, file=path, condition=condition, key=key or None, line=line) from None
-    except _Invalid as exc:
+    except _InvalidError as exc:
         cid = model.conditions[exc.index].id
         line = next((lines[exc.loc[:n]] for n in range(len(exc.loc), 0, -1) if exc.loc[:n] in lines), None)
         raise InputError(exc.message, file=path, condition=cid, key=exc.key, line=line) from None
     if stem is not None and model.id != stem:
-        raise InputError(f"id {model.id!r} must equal the file name stem {stem!r}", file=path, key="id", line=lines.get(("id",)))
+        raise InputError(
+            f"id {model.id!r} must equal the file name stem {stem!r}", file=path, key="id", line=lines.get(("id",))
+        )
     conditions = []
     for i, c in enumerate(model.conditions):
-        est = [".".join(map(str, p[2:])) for p, note in found.items() if p[:2] == ("conditions", i) and note.startswith("estimated")]
+        est = [
+            ".".join(map(str, p[2:]))
+            for p, note in found.items()
+            if p[:2] == ("conditions", i) and note.startswith("estimated")
+        ]
         conditions.append(_resolve_condition(c, est, path))
     g = model.geometry
     return Aircraft(

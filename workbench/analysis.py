@@ -58,12 +58,16 @@ def analyse_condition(ac: Aircraft, fc: FlightCondition) -> ConditionAnalysis:
             missing[axis] = f"the condition gives no {axis} derivatives"
             continue
         if not np.all(np.isfinite(model.A)) or not np.all(np.isfinite(model.B)):
-            raise InputError(f"the {axis} model has non-finite coefficients (check the derivatives)", file=ac.path, condition=fc.id)
+            raise InputError(
+                f"the {axis} model has non-finite coefficients (check the derivatives)", file=ac.path, condition=fc.id
+            )
         models[axis] = model
         try:
             modes[axis] = identify(model)
         except np.linalg.LinAlgError:
-            raise InputError(f"the {axis} model has no eigen-decomposition (check the derivatives)", file=ac.path, condition=fc.id) from None
+            raise InputError(
+                f"the {axis} model has no eigen-decomposition (check the derivatives)", file=ac.path, condition=fc.id
+            ) from None
     return ConditionAnalysis(ac, fc, models, modes, missing)
 
 

@@ -37,7 +37,9 @@ def _console(stderr: bool = False) -> Console:
     return Console(stderr=stderr, width=width, highlight=False, soft_wrap=False)
 
 
-def _show_warning(message: Any, category: type[Warning], filename: str, lineno: int, file: Any = None, line: Any = None) -> None:
+def _show_warning(
+    message: Any, category: type[Warning], filename: str, lineno: int, file: Any = None, line: Any = None
+) -> None:
     if issubclass(category, InputWarning):
         click.echo(f"warning: {message}", err=True)
     else:  # library warnings are not the user's business unless debugging
@@ -110,9 +112,17 @@ def _mode_row(ca: ConditionAnalysis) -> list[str]:
 def modes_table(analyses: list[ConditionAnalysis]) -> Table:
     table = Table(box=None, pad_edge=False, title_justify="left")
     for col in (
-        "aircraft", "cond", "phase",
-        "SP ωn rad/s", "SP ζ", "Ph ωn rad/s", "Ph ζ", "DR ωn rad/s", "DR ζ",
-        "roll τ s", "spiral τ s",
+        "aircraft",
+        "cond",
+        "phase",
+        "SP ωn rad/s",
+        "SP ζ",
+        "Ph ωn rad/s",
+        "Ph ζ",
+        "DR ωn rad/s",
+        "DR ζ",
+        "roll τ s",
+        "spiral τ s",
     ):
         table.add_column(col, justify="left" if col in ("aircraft", "cond", "phase") else "right")
     for ca in analyses:
@@ -132,10 +142,7 @@ def modes_cmd(aircraft: tuple[str, ...], all_: bool) -> None:
     con = _console()
     con.print(modes_table(analyses))
     notes = [
-        f"{ca.aircraft.id}/{ca.condition.id}: {n}"
-        for ca in analyses
-        for ms in ca.modes.values()
-        for n in ms.notes
+        f"{ca.aircraft.id}/{ca.condition.id}: {n}" for ca in analyses for ms in ca.modes.values() for n in ms.notes
     ]
     missing = [f"{ca.aircraft.id}/{ca.condition.id}: {r}" for ca in analyses for r in ca.not_evaluated.values()]
     for line in notes + missing:
@@ -177,7 +184,9 @@ def tf_cmd(aircraft: str, condition: str, input_: str, output: str, json_out: st
     axis = INPUT_AXIS[input_]
     outputs = LON_OUTPUTS if axis == "longitudinal" else LAT_OUTPUTS
     if output not in outputs:
-        raise WorkbenchError(f"--output {output} is not a {axis} output of --input {input_}; choose from {', '.join(outputs)}")
+        raise WorkbenchError(
+            f"--output {output} is not a {axis} output of --input {input_}; choose from {', '.join(outputs)}"
+        )
     if axis not in ca.models:
         raise InputError(f"cannot form {output}/{input_}: {ca.not_evaluated[axis]}", file=ac.path, condition=fc.id)
     tf = transfer_function(ca.models[axis], input_, output)

@@ -180,7 +180,9 @@ def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     )
     B = np.array([[Xde], [Zde], [Mde], [0.0]])
     A, B = _solve(E, A, B)
-    return LinearModel("longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions))
+    return LinearModel(
+        "longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions)
+    )
 
 
 def _trim_velocity(fc: FlightCondition, axes: str) -> tuple[float, float, float]:
@@ -207,7 +209,12 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
         # without them the NT-33A FC1 phugoid damping is 2 % low (0.0929 against the
         # published 0.0948).
         t = W0 / U0
-        udot = {"X_udot": t * t * d["Z_wdot"], "X_wdot": -t * d["Z_wdot"], "Z_udot": -t * d["Z_wdot"], "M_udot": -t * d["M_wdot"]}
+        udot = {
+            "X_udot": t * t * d["Z_wdot"],
+            "X_wdot": -t * d["Z_wdot"],
+            "Z_udot": -t * d["Z_wdot"],
+            "M_udot": -t * d["M_wdot"],
+        }
         assumptions.append("w_dot derivatives act through alpha_dot (the u_dot and X terms follow from tan(alpha0))")
     Xud, Xwd, Zud, Mud = (udot[k] or 0.0 for k in ("X_udot", "X_wdot", "Z_udot", "M_udot"))
     E = np.array(
@@ -229,9 +236,7 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     B = np.array([[d.get("X_de", 0.0)], [d.get("Z_de", 0.0)], [d.get("M_de", 0.0)], [0.0]])
     A, B = _solve(E, A, B)
     # [u, w, q, theta] -> [V, alpha, q, theta]: dV = (U0 u + W0 w)/V, dalpha = (U0 w - W0 u)/V^2
-    T = np.array(
-        [[U0 / V, W0 / V, 0, 0], [-W0 / V**2, U0 / V**2, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]]
-    )
+    T = np.array([[U0 / V, W0 / V, 0, 0], [-W0 / V**2, U0 / V**2, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]])
     return LinearModel(
         "longitudinal",
         T @ A @ np.linalg.inv(T),
@@ -322,7 +327,7 @@ def _lat_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     N = moment("Cn", inertia.Izz)
     A, B = _lat_equations(fc, U, 0.0, fc.gamma0, Y, L, N, inertia)
     A, B = _to_canonical_lat(fc, A, B, "stability")
-    notes = ()
+    notes: tuple[str, ...] = ()
     if fc.inertia is not None and fc.inertia.axes == "body":
         notes = ("body-axis inertias rotated into stability axes by the trim angle of attack",)
     return LinearModel("lateral", A, B, LAT_STATES, ("aileron", "rudder"), U, fc.alpha0, fc.gamma0, "aero", notes)
@@ -343,7 +348,9 @@ def _lat_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
             notes = (f"{fc.inertia.axes}-axis inertias rotated into {axes} axes by the trim angle of attack",)
     A, B = _lat_equations(fc, U0, W0, th0, Y, L, N, inertia)
     A, B = _to_canonical_lat(fc, A, B, axes)
-    return LinearModel("lateral", A, B, LAT_STATES, ("aileron", "rudder"), fc.V, fc.alpha0, fc.gamma0, f"dimensional/{axes}", notes)
+    return LinearModel(
+        "lateral", A, B, LAT_STATES, ("aileron", "rudder"), fc.V, fc.alpha0, fc.gamma0, f"dimensional/{axes}", notes
+    )
 
 
 def longitudinal(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:

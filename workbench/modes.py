@@ -51,6 +51,7 @@ AMBIGUITY_MARGIN = 0.05
 #: a root is only given a classical name if the mode's participation score reaches this
 ADMISSIBLE = 0.5
 
+
 def _sum(*states: str):
     return lambda p: sum(p.get(s, 0.0) for s in states)
 
@@ -66,7 +67,7 @@ _SCORERS = {
     "speed_subsidence": _sum("u", "theta"),
     # a classical Dutch roll lives in sideslip and yaw rate; degenerated into the
     # "lateral phugoid" it is a sideslip-bank oscillation
-    "dutch_roll": lambda p: max(_sum("beta", "r")(p), _sum("beta", "phi")(p)),
+    "dutch_roll": lambda p: np.maximum(_sum("beta", "r")(p), _sum("beta", "phi")(p)),
     "roll": _sum("p"),
     "spiral": _sum("phi"),
     "roll_spiral": _sum("p", "phi"),
@@ -85,7 +86,10 @@ _SHAPES = {
 }
 # the sets of modes an axis may have; a set marked True must leave only real roots over
 _TARGETS: dict[str, tuple[tuple[tuple[str, ...], bool], ...]] = {
-    "longitudinal": ((("short_period", "phugoid"), False), (("third_oscillatory", "pitch_subsidence", "speed_subsidence"), True)),
+    "longitudinal": (
+        (("short_period", "phugoid"), False),
+        (("third_oscillatory", "pitch_subsidence", "speed_subsidence"), True),
+    ),
     "lateral": ((("dutch_roll", "roll", "spiral"), False), (("dutch_roll", "roll_spiral"), False)),
 }
 
@@ -299,7 +303,7 @@ def identify(model: LinearModel) -> ModeSet:
             total = 0.0
             for name, ks in assignment:
                 idx = tuple(i for k in ks for i in airframe[k].idx)
-                score = _SCORERS[name](_unit_participation(P, idx, names))
+                score = float(_SCORERS[name](_unit_participation(P, idx, names)))
                 if score < ADMISSIBLE:
                     break
                 total += score * len(idx)
@@ -311,7 +315,7 @@ def identify(model: LinearModel) -> ModeSet:
     notes: list[str] = []
     if not scored:
         notes.append(f"the {model.axis} roots do not form the classical modes; all are reported as other modes")
-        best_score, best = 0.0, []
+        best_score, best = 0.0, list[tuple[str, tuple[int, ...]]]()
     else:
         scored.sort(key=lambda t: -t[0])
         best_score, best = scored[0]
@@ -375,7 +379,9 @@ def _describe_units(units: list[_Unit], ks: tuple[int, ...], lam: np.ndarray) ->
     return "/".join(f"{r.real:.4g}{r.imag:+.4g}j" if r.imag else f"{r.real:.4g}" for r in roots)
 
 
-def _make_mode(name: str, idx: tuple[int, ...], lam: np.ndarray, V: np.ndarray, P: np.ndarray, names: tuple[str, ...]) -> Mode:
+def _make_mode(
+    name: str, idx: tuple[int, ...], lam: np.ndarray, V: np.ndarray, P: np.ndarray, names: tuple[str, ...]
+) -> Mode:
     part = _unit_participation(P, idx, names)
     roots = [complex(lam[i]) for i in idx]
     vec = None

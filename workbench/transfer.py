@@ -122,7 +122,9 @@ class TransferFunction:
         }
 
 
-def from_polynomials(num: list[float], den: list[float], input: str = "u", output: str = "y", units: str = "") -> TransferFunction:
+def from_polynomials(
+    num: list[float], den: list[float], input: str = "u", output: str = "y", units: str = ""
+) -> TransferFunction:
     """A transfer function from printed polynomials (any scaling; the denominator is made monic)."""
     n, d = _trim(np.array(num, dtype=float)), _trim(np.array(den, dtype=float))
     return TransferFunction(input, output, tuple(float(x) for x in n / d[0]), tuple(float(x) for x in d / d[0]), units)
@@ -139,7 +141,9 @@ def transfer_function(model: LinearModel, input: str, output: str) -> TransferFu
     if np.all(num == 0):
         num = np.array([0.0])
     units = f"{OUTPUT_UNITS[output]} per rad"
-    tf = TransferFunction(input, output, tuple(float(x) for x in num / den[0]), tuple(float(x) for x in den / den[0]), units)
+    tf = TransferFunction(
+        input, output, tuple(float(x) for x in num / den[0]), tuple(float(x) for x in den / den[0]), units
+    )
     if not all(math.isfinite(c) for c in tf.num + tf.den):
         raise ArithmeticError(f"{output}/{input}: non-finite coefficients")
     return tf

@@ -16,7 +16,7 @@ import pint
 
 __all__ = ["ureg", "Q_", "UnitParseError", "to_internal", "G0", "INTERNAL_UNITS"]
 
-ureg = pint.UnitRegistry()
+ureg: pint.UnitRegistry = pint.UnitRegistry()
 # `g` in pint is the gram; a per-g gradient in this field is per unit load factor.
 ureg.define("g_load = [load_factor] = g_n_load")
 Q_ = ureg.Quantity
@@ -67,7 +67,7 @@ def to_internal(raw: Any, default_unit: str, internal_unit: str | None = None) -
     if not text:
         raise UnitParseError("empty value")
     try:
-        q = ureg.Quantity(text)
+        q: Any = ureg.Quantity(text)
     except Exception as exc:  # pint raises several unrelated types here
         raise UnitParseError(f"cannot parse {raw!r} as a quantity ({exc.__class__.__name__})") from None
     if not isinstance(q, pint.Quantity):  # a bare number parsed from a string

@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Set-up and the two commands of the README, with nothing but Python >= 3.11 installed.
+
+    python3 tasks.py report   # the main job on the embedded database
+    python3 tasks.py test     # the test suite (extra arguments go to pytest)
+    python3 tasks.py lint     # ruff and mypy
+
+Each command first makes sure ``.venv`` exists and holds this package with its test
+extras, re-installing when pyproject.toml changed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
+STAMP = VENV / ".installed"
+
+
+def _python() -> Path:
+    return BIN / ("python.exe" if os.name == "nt" else "python")
+
+
+def ensure_venv() -> None:
+    if sys.version_info < (3, 11):  # noqa: UP036 (this script runs before the venv exists)
+        sys.exit(f"Python >= 3.11 is required, this is {sys.version.split()[0]}")
+    want = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
+    if STAMP.exists() and STAMP.read_text().strip() == want and _python().exists():
+        return
+    if not _python().exists():
+        print("creating .venv ...", flush=True)
+        venv.EnvBuilder(with_pip=True).create(VENV)
+    print("installing the workbench and its test tools into .venv ...", flush=True)
+    pip = [str(_python()), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]
+    subprocess.run([*pip, "--upgrade", "pip"], check=True)
+    subprocess.run([*pip, "-e", f"{ROOT}[test]"], check=True)
+    STAMP.write_text(want + "\n")
+
+
+def run(*cmd: str) -> int:
+    return subprocess.run(list(cmd), cwd=ROOT).returncode
+
+
+def main(argv: list[str]) -> int:
+    if not argv or argv[0] not in ("report", "test", "lint"):
+        print(__doc__)
+        return 2
+    ensure_venv()
+    task, rest = argv[0], argv[1:]
+    if task == "report":
+        return run(str(BIN / "workbench"), "modes", "--all", *rest)
+    if task == "test":
+        return run(str(_python()), "-m", "pytest", *rest)
+    return run(str(BIN / "ruff"), "check", "workbench", "tests", "benchmarks", "tasks.py") or run(
+        str(BIN / "mypy"), "workbench"
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,168 @@
+"""Modes of many conditions at once: stacked eigenproblems and vectorised identification.
+
+:func:`batch_modes` takes a stack of canonical system matrices ``A[N, n, n]`` of one axis
+and returns, per mode name, arrays of natural frequency, damping and growth rate. The
+usual root patterns of a four-state model are identified with array operations, scoring
+exactly the assignments :func:`workbench.modes.identify` scores (same participation
+scores, same admissibility rule). A condition is handed to ``identify`` one by one when
+its pattern is unusual, or when an assignment that leaves a mode out could compete
+with the best complete one; the two paths therefore always agree (tested).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .linear_model import LAT_STATES, LON_STATES, LinearModel
+from .modes import _SCORERS, ADMISSIBLE, identify
+
+__all__ = ["BatchModes", "batch_modes", "batch_participation"]
+
+# Slots: ("pair", c) = the complex pair whose upper root is column c; ("one", c) = the
+# real root in column c; ("two", c1, c2) = two real roots. Columns are those of the
+# eigenvalues sorted by decreasing imaginary part.
+_OPTIONS: dict[tuple[str, int], list[list[tuple[str, tuple]]]] = {
+    ("longitudinal", 2): [  # two complex pairs: columns 0, 1 are their upper roots
+        [("short_period", ("pair", 0)), ("phugoid", ("pair", 1))],
+        [("short_period", ("pair", 1)), ("phugoid", ("pair", 0))],
+    ],
+    ("longitudinal", 1): [  # one pair (column 0) and two real roots (columns 1, 2)
+        [("short_period", ("pair", 0)), ("phugoid", ("two", 1, 2))],
+        [("short_period", ("two", 1, 2)), ("phugoid", ("pair", 0))],
+        [("third_oscillatory", ("pair", 0)), ("pitch_subsidence", ("one", 1)), ("speed_subsidence", ("one", 2))],
+        [("third_oscillatory", ("pair", 0)), ("pitch_subsidence", ("one", 2)), ("speed_subsidence", ("one", 1))],
+    ],
+    ("lateral", 1): [
+        [("dutch_roll", ("pair", 0)), ("roll", ("one", 1)), ("spiral", ("one", 2))],
+        [("dutch_roll", ("pair", 0)), ("roll", ("one", 2)), ("spiral", ("one", 1))],
+        [("dutch_roll", ("two", 1, 2)), ("roll_spiral", ("pair", 0))],
+    ],
+    ("lateral", 2): [
+        [("dutch_roll", ("pair", 0)), ("roll_spiral", ("pair", 1))],
+        [("dutch_roll", ("pair", 1)), ("roll_spiral", ("pair", 0))],
+    ],
+}
+_WEIGHT = {"pair": 2, "one": 1, "two": 2}
+
+
+@dataclass(frozen=True)
+class BatchModes:
+    """Per mode name, arrays over the conditions (NaN where the mode is absent):
+    ``wn`` and ``zeta`` (pairs, and two stable real roots as an equivalent second-order
+    mode), ``sigma`` (the largest real part: growth rate of the envelope, or the root of
+    a one-root mode)."""
+
+    axis: str
+    wn: dict[str, np.ndarray]
+    zeta: dict[str, np.ndarray]
+    sigma: dict[str, np.ndarray]
+    fallback: np.ndarray  # bool[N]: identified one by one
+
+    def present(self, mode: str) -> np.ndarray:
+        return ~np.isnan(self.sigma[mode])
+
+
+def batch_participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues lam[N, n] and participation P[N, state, mode] of a stack of matrices."""
+    lam, V = np.linalg.eig(A)
+    W = np.linalg.inv(V)
+    P = np.abs(V * np.swapaxes(W, 1, 2))
+    P /= P.sum(axis=1, keepdims=True)
+    return lam, P
+
+
+def _slot_score(name: str, slot: tuple, P: np.ndarray, states: tuple[str, ...]) -> np.ndarray:
+    cols = slot[1:]
+    part = np.mean([P[:, :, c] for c in cols], axis=0)  # [N, state]
+    return np.asarray(_SCORERS[name]({s: part[:, i] for i, s in enumerate(states)}), dtype=float)
+
+
+def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.ndarray) -> None:
+    kind, cols = slot[0], slot[1:]
+    if kind == "pair":
+        r = lam[rows, cols[0]]
+        out.wn[name][rows] = np.abs(r)
+        out.zeta[name][rows] = -r.real / np.abs(r)
+        out.sigma[name][rows] = r.real
+    elif kind == "one":
+        out.sigma[name][rows] = lam[rows, cols[0]].real
+    else:
+        a, b = lam[rows, cols[0]].real, lam[rows, cols[1]].real
+        prod = a * b
+        stable = prod > 0
+        wn = np.where(stable, np.sqrt(np.abs(prod)), np.nan)
+        out.wn[name][rows] = wn
+        out.zeta[name][rows] = np.where(stable, -(a + b) / (2 * wn), np.nan)
+        out.sigma[name][rows] = np.maximum(a, b)
+
+
+def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -> BatchModes:
+    """Identify the modes of every matrix in ``A`` (canonical states of ``axis``)."""
+    states = LON_STATES if axis == "longitudinal" else LAT_STATES
+    N, n, _ = A.shape
+    names = {name for opts in _OPTIONS.values() for opt in opts for name, _s in opt}
+    out = BatchModes(
+        axis,
+        {m: np.full(N, np.nan) for m in names},
+        {m: np.full(N, np.nan) for m in names},
+        {m: np.full(N, np.nan) for m in names},
+        np.ones(N, dtype=bool),
+    )
+    lam, P = batch_participation(A)
+    order = np.argsort(-lam.imag, axis=1, kind="stable")
+    lam = np.take_along_axis(lam, order, axis=1)
+    P = np.take_along_axis(P, order[:, None, :], axis=2)
+    scale = np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
+    n_upper = (lam.imag > 1e-9 * scale).sum(axis=1)
+    n_real = (np.abs(lam.imag) <= 1e-9 * scale).sum(axis=1)
+    for (ax, pairs), options in _OPTIONS.items():
+        if ax != axis or n != 4:
+            continue
+        rows = np.nonzero((n_upper == pairs) & (n_real == 4 - 2 * pairs))[0]
+        if rows.size == 0:
+            continue
+        Pr = P[rows]
+        full, partial = [], []
+        for opt in options:
+            scores = [(_slot_score(name, slot, Pr, states), _WEIGHT[slot[0]]) for name, slot in opt]
+            ok = np.all([s >= ADMISSIBLE for s, _w in scores], axis=0)
+            total = sum(s * w for s, w in scores) / 4
+            kept = sum(np.where(s >= ADMISSIBLE, s * w, 0.0) for s, w in scores) / 4
+            full.append(np.where(ok, total, -np.inf))
+            # a variant leaving the inadmissible modes out (identify considers it); the
+            # third oscillatory mode itself cannot be left out (its pair would be unexplained)
+            if opt[0][0] == "third_oscillatory":
+                partial.append(np.where(~ok & (scores[0][0] >= ADMISSIBLE), kept, -np.inf))
+            else:
+                partial.append(np.where(~ok, kept, -np.inf))
+        full_a, partial_a = np.array(full), np.array(partial)
+        best = np.argmax(full_a, axis=0)
+        best_full = full_a[best, np.arange(rows.size)]
+        # any assignment of a single mode explains at most 2 of 4 roots (score <= 0.5)
+        sure = (best_full > 0.5) & (best_full > partial_a.max(axis=0))
+        for j, opt in enumerate(options):
+            sel = rows[sure & (best == j)]
+            for name, slot in opt:
+                _fill(out, name, slot, lam, sel)
+        out.fallback[rows[sure]] = False
+    for k in np.nonzero(out.fallback)[0]:
+        tpl = template
+        model = LinearModel(
+            axis,
+            A[k],
+            tpl.B if tpl else np.zeros((n, 1)),
+            tpl.states if tpl else states,
+            tpl.inputs if tpl else ("u",),
+            tpl.V if tpl else 1.0,
+            0.0,
+            0.0,
+            "batch",
+        )
+        for name, m in identify(model).modes.items():
+            if name in names:
+                out.wn[name][k] = m.wn if m.wn is not None else np.nan
+                out.zeta[name][k] = m.zeta if m.zeta is not None else np.nan
+                out.sigma[name][k] = m.sigma
+    return out
