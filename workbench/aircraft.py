@@ -308,6 +308,7 @@ class ConditionModel(_Strict):
     mass: PositiveMass | None = None
     inertia: InertiaBlock | None = None
     trim: Trim
+    required_level: Literal[1, 2, 3] = 1
     aero: Aero | None = None
     dimensional: Dimensional | None = None
 
@@ -441,6 +442,7 @@ class FlightCondition:
     dimensional: dict[str, Any] | None
     description: str | None = None
     source: str | None = None
+    required_level: int = 1  # MIL-F-8785C 3.1.10: 1 normally, 2 or 3 for failure states
     estimated: tuple[str, ...] = ()  # keys whose values carry `estimated:` provenance
     warnings: tuple[str, ...] = ()
 
@@ -664,6 +666,7 @@ def _resolve_condition(c: ConditionModel, estimated_paths: list[str], path: str)
         dimensional=dim,
         description=c.description,
         source=c.source,
+        required_level=c.required_level,
         estimated=tuple(sorted(estimated_paths)),
         warnings=tuple(notes),
     )

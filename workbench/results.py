@@ -17,6 +17,9 @@ from typing import Any
 from . import __version__
 from .aircraft import Aircraft, FlightCondition
 from .analysis import AXES, ConditionAnalysis, analyse
+from .catalogue import Catalogue, load_catalogue
+from .evaluate import Context, evaluate_condition
+from .metrics import Metric, compute_metrics
 
 __all__ = ["results_document", "condition_results", "dumps", "write_json", "SIGNIFICANT", "quantity"]
 
@@ -59,8 +62,29 @@ def _flight_condition(fc: FlightCondition) -> dict[str, Any]:
     }
 
 
-def condition_results(ca: ConditionAnalysis) -> dict[str, Any]:
+def context(ca: ConditionAnalysis, metrics: dict[str, Metric]) -> Context:
+    """What the catalogue's applicability and formulas may use, for one condition."""
+    ac, fc = ca.aircraft, ca.condition
+    return Context(
+        aircraft_class=ac.klass,
+        category=fc.category,
+        phase=fc.phase,
+        metrics=metrics,
+        altitude=fc.altitude,
+        weight=fc.weight,
+        required_level=fc.required_level,
+        modes=frozenset(name for ms in ca.modes.values() for name in ms.modes),
+        axes=frozenset(ca.models),
+        estimated_inputs=fc.estimated,
+    )
+
+
+def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None) -> dict[str, Any]:
     fc = ca.condition
+    metrics = compute_metrics(ca)
+    findings = []
+    if catalogue is not None:
+        findings = evaluate_condition(catalogue, ca.aircraft.basis, context(ca, metrics))
     modes: dict[str, Any] = {}
     notes: list[str] = []
     for axis in AXES:
@@ -79,13 +103,17 @@ def condition_results(ca: ConditionAnalysis) -> dict[str, Any]:
         "not_evaluated": dict(ca.not_evaluated),
         "assumptions": list(ca.assumptions),
         "warnings": list(fc.warnings),
-        "metrics": {},
-        "findings": [],
+        "required_level": fc.required_level,
+        "metrics": {name: m.as_dict() for name, m in metrics.items()},
+        "findings": findings,
     }
 
 
-def results_document(ac: Aircraft, analyses: list[ConditionAnalysis] | None = None) -> dict[str, Any]:
+def results_document(
+    ac: Aircraft, analyses: list[ConditionAnalysis] | None = None, catalogue: Catalogue | None = None
+) -> dict[str, Any]:
     analyses = analyses if analyses is not None else analyse(ac)
+    catalogue = catalogue if catalogue is not None else load_catalogue()
     doc = {
         "aircraft": ac.id,
         "name": ac.name,
@@ -94,8 +122,8 @@ def results_document(ac: Aircraft, analyses: list[ConditionAnalysis] | None = No
         "source": ac.source,
         "input_sha256": ac.sha256,
         "workbench_version": __version__,
-        "catalogue": {},
-        "conditions": [condition_results(ca) for ca in analyses],
+        "catalogue": {d: catalogue.hashes[d] for d in catalogue.documents if d in ac.basis},
+        "conditions": [condition_results(ca, catalogue) for ca in analyses],
     }
     return _round(doc)
 

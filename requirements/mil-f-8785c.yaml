@@ -1,0 +1,848 @@
+# MIL-F-8785C as data. Every number was read on the page images of the scan
+# shared/reference/MIL-F-8785C.pdf (sha256 ff16c52a5e766a38907df69d58bd7b137bbe49b6259dc0d635255718772ba8f8);
+# docs/mil-f-8785c-verification.md lists each value with its page and row ("vrow N" below).
+# Pages are printed page numbers, which equal the PDF page numbers of the scan.
+document: MIL-F-8785C
+title: "Military Specification: Flying Qualities of Piloted Airplanes"
+issued: "1980-11-05"
+source: "MIL-F-8785C, 5 November 1980 (supersedes MIL-F-8785B, 7 August 1969), EverySpec scan"
+grading: levels
+notes: >-
+  Levels (1.5): 1 clearly adequate; 2 adequate with increased workload or degraded mission
+  effectiveness; 3 controllable safely with excessive workload or inadequate effectiveness.
+  A value outside every Level's limits is "worse than Level 3" (level null).
+definitions:
+  classes:        # 1.3 (p.1-2)
+    I: Small, light airplanes
+    II: Medium weight, low-to-medium maneuverability airplanes (-L land-based, -C carrier-based)
+    III: Large, heavy, low-to-medium maneuverability airplanes
+    IV: High-maneuverability airplanes
+  categories:     # 1.4 (p.2-3)
+    A: [CO, GA, WD, AR, RC, RR, TF, AS, FF]
+    B: [CL, CR, LO, RT, D, ED, DE, AD]
+    C: [TO, CT, PA, WO, L]
+  required_level: {operational_envelope: 1, service_envelope: 2}   # 3.1.10.1 Table II (p.9)
+
+records:
+  # ------------------------------------------------------------------ 3.1
+  - id: MIL-F-8785C 3.1.10
+    title: Levels required in normal and failure states (Tables II, III)
+    kind: note
+    source: {document: MIL-F-8785C, table: "II, III", page: "9-10"}
+    verified: true
+    verification: vrows 1-6
+    notes: >-
+      Normal states: Level 1 in the Operational Flight Envelope, Level 2 in the Service Flight
+      Envelope. Failure states: Level 2 allowed if the probability is below 1e-2 per flight
+      (Operational FE); Level 3 below 1e-4 (Operational) or 1e-2 (Service). Set a condition's
+      required_level accordingly. 3.1.12: the numbers apply to the equivalent classical system.
+
+  # ------------------------------------------------------------------ 3.2 longitudinal
+  - id: MIL-F-8785C 3.2.1.1
+    title: "Longitudinal static stability: no aperiodic divergence (Level 3: time to double >= 6 s)"
+    metrics: [speed_divergence.time_to_double]
+    levels:
+      1: [{metric: speed_divergence.time_to_double, min: inf, label: "no aperiodic divergence of airspeed"}]
+      2: [{metric: speed_divergence.time_to_double, min: inf, label: "no aperiodic divergence of airspeed"}]
+      3: [{metric: speed_divergence.time_to_double, min: 6, unit: s}]
+    source: {document: MIL-F-8785C, page: 11}
+    verified: true
+    verification: vrows 7-8
+    notes: >-
+      Controls fixed and free, over +-15 % or +-50 kt EAS about trim (whichever is less). The
+      stick-force and position gradients of the same paragraph are the record "3.2.1.1 (gradients)".
+      With one or more other Level 3 qualities, no static instability is permitted unless shown safe.
+
+  - id: MIL-F-8785C 3.2.1.1 (gradients)
+    title: "Longitudinal static stability: pitch force gradient with airspeed locally stable"
+    metrics: [speed_stability.force_gradient]
+    levels:
+      1: [{metric: speed_stability.force_gradient, min: 0, scale: 0.1667, unit: lbf/kt, label: "stable (push to go faster)"}]
+      2: [{metric: speed_stability.force_gradient, min: 0, scale: 0.1667, unit: lbf/kt, label: "stable (push to go faster)"}]
+    source: {document: MIL-F-8785C, page: 11}
+    verified: true
+    verification: vrow 7
+    notes: Stability provided by the flight control system is acceptable, even with zero gradients.
+
+  - id: MIL-F-8785C 3.2.1.1.1
+    title: Transonic relaxation of speed stability (maximum allowed unstable gradients)
+    metrics: [speed_stability.unstable_gradient, speed_stability.unstable_force_change]
+    cases:
+      - applies: {controller: [centerstick, sidestick]}
+        levels:
+          1: [{metric: speed_stability.unstable_gradient, max: 3, unit: lbf, label: "lb per 0.01 M"}, {metric: speed_stability.unstable_force_change, max: 10, unit: lbf}]
+          2: [{metric: speed_stability.unstable_gradient, max: 3, unit: lbf, label: "lb per 0.01 M"}, {metric: speed_stability.unstable_force_change, max: 10, unit: lbf}]
+          3: [{metric: speed_stability.unstable_gradient, max: 6, unit: lbf, label: "lb per 0.01 M"}, {metric: speed_stability.unstable_force_change, max: 20, unit: lbf}]
+      - applies: {controller: [wheel]}
+        levels:
+          1: [{metric: speed_stability.unstable_gradient, max: 5, unit: lbf, label: "lb per 0.01 M"}, {metric: speed_stability.unstable_force_change, max: 15, unit: lbf}]
+          2: [{metric: speed_stability.unstable_gradient, max: 5, unit: lbf, label: "lb per 0.01 M"}, {metric: speed_stability.unstable_force_change, max: 15, unit: lbf}]
+          3: [{metric: speed_stability.unstable_gradient, max: 10, unit: lbf, label: "lb per 0.01 M"}, {metric: speed_stability.unstable_force_change, max: 30, unit: lbf}]
+    source: {document: MIL-F-8785C, page: 11}
+    verified: true
+    verification: vrows 9-16 (wording W1)
+    notes: >-
+      The maximum transonic relaxation of 3.2.1.1, not a general limit. The relaxation does not
+      apply to Level 1 in flight phases that require prolonged transonic operation.
+
+  - id: MIL-F-8785C 3.2.1.2
+    title: Phugoid stability
+    metrics: [phugoid.zeta, phugoid.time_to_double]
+    levels:
+      1: [{metric: phugoid.zeta, min: 0.04}]
+      2: [{metric: phugoid.zeta, min: 0.0, scale: 0.04}]
+      3: [{metric: phugoid.time_to_double, min: 55, unit: s}]
+    source: {document: MIL-F-8785C, page: 12}
+    verified: true
+    verification: vrows 17-19 (V2)
+    notes: Pitch control free and fixed. Need not be met transonically where 3.2.1.1.1 relaxes static stability.
+
+  - id: MIL-F-8785C 3.2.1.3
+    title: Flight-path stability (landing approach)
+    metrics: [flight_path.dgamma_dV, flight_path.slope_change_5kt]
+    applies: {phases: [PA]}
+    levels:
+      1: [{metric: flight_path.dgamma_dV, max: 0.06, unit: deg/kt}, {metric: flight_path.slope_change_5kt, max: 0.05, unit: deg/kt}]
+      2: [{metric: flight_path.dgamma_dV, max: 0.15, unit: deg/kt}, {metric: flight_path.slope_change_5kt, max: 0.05, unit: deg/kt}]
+      3: [{metric: flight_path.dgamma_dV, max: 0.24, unit: deg/kt}, {metric: flight_path.slope_change_5kt, max: 0.05, unit: deg/kt}]
+    source: {document: MIL-F-8785C, page: 12}
+    verified: true
+    verification: vrows 20-24
+    notes: >-
+      Local slope of flight-path angle against TRUE airspeed at Vo_min, speed changed by pitch
+      control only, thrust at the normal approach setting. The slope at Vo_min - 5 kt may be no
+      more than 0.05 deg/kt more positive than at Vo_min.
+
+  - id: MIL-F-8785C 3.2.2.1.1
+    title: Short-period frequency and acceleration sensitivity (Figures 1-3)
+    metrics: [cap, short_period.wn, n_alpha]
+    chart: {type: cap, x: n_alpha, y: short_period.wn}
+    cases:
+      - applies: {categories: [A]}
+        source: {document: MIL-F-8785C, figure: "1", page: 14}
+        levels:
+          1: [{metric: cap, min: 0.28, max: 3.6, unit: 1/s^2}, {metric: short_period.wn, min: 1.0, unit: rad/s}]
+          2: [{metric: cap, min: 0.16, max: 10.0, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s}]
+          3: [{metric: cap, min: 0.16, unit: 1/s^2}]
+      - applies: {categories: [B]}
+        source: {document: MIL-F-8785C, figure: "2", page: 15}
+        levels:
+          1: [{metric: cap, min: 0.085, max: 3.6, unit: 1/s^2}]
+          2: [{metric: cap, min: 0.038, max: 10.0, unit: 1/s^2}]
+          3: [{metric: cap, min: 0.038, unit: 1/s^2}]
+      - applies: {categories: [C], classes: [I, II-C, IV]}
+        source: {document: MIL-F-8785C, figure: "3", page: 16}
+        levels:
+          1: [{metric: cap, min: 0.16, max: 3.6, unit: 1/s^2}, {metric: short_period.wn, min: 0.86, unit: rad/s, label: "floor read off Fig. 3 (+-0.01)"}, {metric: n_alpha, min: 2.7, unit: 1/rad, label: "floor read off Fig. 3 (+-0.02)"}]
+          2: [{metric: cap, min: 0.096, max: 10.0, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s}, {metric: n_alpha, min: 1.7, unit: 1/rad, label: "floor read off Fig. 3 (+-0.02)"}]
+          3: [{metric: cap, min: 0.096, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s, label: "note on Fig. 3 for Classes I, II-C, IV"}]
+      - applies: {categories: [C], classes: [II-L, III]}
+        source: {document: MIL-F-8785C, figure: "3", page: 16}
+        levels:
+          1: [{metric: cap, min: 0.16, max: 3.6, unit: 1/s^2}, {metric: short_period.wn, min: 0.7, unit: rad/s}, {metric: n_alpha, min: 2.0, unit: 1/rad}]
+          2: [{metric: cap, min: 0.096, max: 10.0, unit: 1/s^2}, {metric: short_period.wn, min: 0.4, unit: rad/s}, {metric: n_alpha, min: 1.0, unit: 1/rad, label: "the figure edge, hatched as a boundary"}]
+          3: [{metric: cap, min: 0.096, unit: 1/s^2}]
+    source: {document: MIL-F-8785C, figure: "1-3", page: "14-16"}
+    verified: true
+    verification: >-
+      vrows 25-47. CAP lines printed on the figures (0.096 of Fig. 3 printed clearly; 0.036 and
+      0.05 in other transcriptions are wrong). The Fig. 3 floors are read off the figure on the
+      scan: omega_sp 0.86 and n/alpha 2.7 (Level 1, Classes I, II-C, IV) and n/alpha 1.7 (Level 2)
+      to +-0.01/+-0.02; the others lie on gridlines.
+    notes: >-
+      Boundaries are lines of constant CAP = omega_sp^2/(n/alpha) plus omega_sp and n/alpha
+      floors, extended as straight lines outside the plotted range. The Fig. 3 lower bounds may
+      be relaxed with approval where normal force is directly controlled.
+
+  - id: MIL-F-8785C 3.2.2.1.2
+    title: Short-period damping (Table IV)
+    metrics: [short_period.zeta]
+    cases:
+      - applies: {categories: [A, C]}
+        levels:
+          1: [{metric: short_period.zeta, min: 0.35, max: 1.30}]
+          2: [{metric: short_period.zeta, min: 0.25, max: 2.00}]
+          3: [{metric: short_period.zeta, min: 0.15}]
+      - applies: {categories: [B]}
+        levels:
+          1: [{metric: short_period.zeta, min: 0.30, max: 2.00}]
+          2: [{metric: short_period.zeta, min: 0.20, max: 2.00}]
+          3: [{metric: short_period.zeta, min: 0.15}]
+    source: {document: MIL-F-8785C, table: IV, page: 13}
+    verified: true
+    verification: vrows 48-58 (V2)
+    notes: Level 3 minimum may be reduced above 20,000 ft with approval. Controls free and fixed.
+
+  - id: MIL-F-8785C 3.2.2.1.3
+    title: Residual pitch oscillations
+    metrics: [residual_oscillation.nz]
+    levels:
+      1: [{metric: residual_oscillation.nz, max: 0.05, label: "normal acceleration at the pilot, g"}]
+      2: [{metric: residual_oscillation.nz, max: 0.05, label: "normal acceleration at the pilot, g"}]
+    source: {document: MIL-F-8785C, page: 13}
+    verified: true
+    verification: vrows 59-60
+    notes: Also +-3 mils of pitch attitude in Category A phases needing precise attitude control.
+
+  - id: MIL-F-8785C 3.2.2.2
+    title: Control forces in maneuvering flight, stick force per g (Table V)
+    metrics: [stick_force_per_g, n_alpha]
+    cases:
+      - applies: {controller: [centerstick]}
+        note: For n_L < 3, (Fs/n)max is 28.0 (Level 1) and 42.5 (Level 2).
+        levels:
+          1: [{metric: stick_force_per_g, unit: lbf/g, min: "max(21.0/(n_L - 1), 3.0)", max: "28.0 if n_L < 3 else max(min(240.0/n_alpha, 28.0), 56.0/(n_L - 1))"}]
+          2: [{metric: stick_force_per_g, unit: lbf/g, min: "max(18.0/(n_L - 1), 3.0)", max: "42.5 if n_L < 3 else max(min(360.0/n_alpha, 42.5), 85.0/(n_L - 1))"}]
+          3: [{metric: stick_force_per_g, unit: lbf/g, min: "max(12.0/(n_L - 1), 2.0)", max: 56.0}]
+      - applies: {controller: [wheel]}
+        levels:
+          1: [{metric: stick_force_per_g, unit: lbf/g, min: "max(35.0/(n_L - 1), 6.0)", max: "max(min(500.0/n_alpha, 120.0), 120.0/(n_L - 1))"}]
+          2: [{metric: stick_force_per_g, unit: lbf/g, min: "max(30.0/(n_L - 1), 6.0)", max: "max(min(775.0/n_alpha, 182.0), 182.0/(n_L - 1))"}]
+          3: [{metric: stick_force_per_g, unit: lbf/g, min: 5.0, max: 240.0}]
+    source: {document: MIL-F-8785C, table: V, page: 18}
+    verified: true
+    verification: vrows 61-86
+    notes: >-
+      n/alpha in g/rad, n_L the symmetric limit load factor. "(Fs/n)max = 240/(n/alpha), but not
+      more than 28.0 nor less than 56/(n_L - 1)". Side-stick controllers have no numbers (the
+      contractor shows suitability), so the record does not apply to them. Linearity (3.2.2.2.1):
+      local gradients within 50 % of the average over 0.5 (0 for Class IV) to the lesser of
+      0.5[n_o(+) + 1] and 3 g.
+
+  - id: MIL-F-8785C 3.2.2.2.2
+    title: Control motions in maneuvering flight (pitch force per deflection)
+    metrics: [pitch_force_per_deflection, pitch_force_per_degree]
+    applies: {categories: [A]}
+    cases:
+      - applies: {controller: [wheel, centerstick]}
+        levels:
+          1: [{metric: pitch_force_per_deflection, min: 5, unit: lbf/in}]
+          2: [{metric: pitch_force_per_deflection, min: 5, unit: lbf/in}]
+      - applies: {controller: [sidestick]}
+        levels:
+          1: [{metric: pitch_force_per_degree, min: 2.0, unit: lbf/deg}]
+          2: [{metric: pitch_force_per_degree, min: 2.0, unit: lbf/deg}]
+    source: {document: MIL-F-8785C, page: 17}
+    verified: true
+    verification: vrows 87-88
+
+  - id: MIL-F-8785C 3.2.2.3.1
+    title: Dynamic control forces in maneuvering flight (inverse amplitude |Fs/nz| above 1 rad/s)
+    metrics: [pio_inverse_amplitude]
+    cases:
+      - applies: {controller: [centerstick, sidestick]}
+        note: one-handed controllers
+        levels:
+          1: [{metric: pio_inverse_amplitude, min: "14.0/(n_L - 1)", unit: lbf/g}]
+          2: [{metric: pio_inverse_amplitude, min: "12.0/(n_L - 1)", unit: lbf/g}]
+          3: [{metric: pio_inverse_amplitude, min: "8.0/(n_L - 1)", unit: lbf/g}]
+      - applies: {controller: [wheel]}
+        note: two-handed controllers
+        levels:
+          1: [{metric: pio_inverse_amplitude, min: "30.0/(n_L - 1)", unit: lbf/g}]
+          2: [{metric: pio_inverse_amplitude, min: "25.0/(n_L - 1)", unit: lbf/g}]
+          3: [{metric: pio_inverse_amplitude, min: "17.0/(n_L - 1)", unit: lbf/g}]
+    source: {document: MIL-F-8785C, page: 17}
+    verified: true
+    verification: vrows 89-91
+
+  # ------------------------------------------------------------------ 3.3 lateral-directional modes
+  - id: MIL-F-8785C 3.3.1.1
+    title: Lateral-directional oscillations, Dutch roll (Table VI)
+    metrics: [dutch_roll.zeta, dutch_roll.wn, dutch_roll.zeta_wn, dutch_roll.phi_beta]
+    let:
+      # 3.3.1.1: when wnd^2 |phi/beta|d > 20 (rad/s)^2 the minimum zeta_d*wnd is raised by c*(excess)
+      excess: "max(0.0, dutch_roll.wn**2 * dutch_roll.phi_beta - 20.0)"
+      # Table VI footnote *: "a zeta_d of 0.7 is the maximum required for Class III"
+      zeta_cap: "0.7 if aircraft_class == 'III' else inf"
+    cases:
+      - applies: {categories: [A], phases: [CO, GA], classes: [IV]}
+        levels:
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, 0.4)"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
+          2: &dr_level2 [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.02, (0.05 + 0.009*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+          3: &dr_level3 [{metric: dutch_roll.zeta, min: 0.0, scale: 0.02}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+      - applies: {categories: [A], classes: [I, IV]}
+        levels:
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.19, (0.35 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
+          2: *dr_level2
+          3: *dr_level3
+      - applies: {categories: [A], classes: [II, III]}
+        levels:
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.19, (0.35 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+          2: *dr_level2
+          3: *dr_level3
+      - applies: {categories: [B]}
+        levels:
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.08, (0.15 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+          2: *dr_level2
+          3: *dr_level3
+      - applies: {categories: [C], classes: [I, II-C, IV]}
+        levels:
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.08, (0.15 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
+          2: *dr_level2
+          3: *dr_level3
+      - applies: {categories: [C], classes: [II-L, III]}
+        levels:
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.08, (0.10 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+          2: *dr_level2
+          3: *dr_level3
+    source: {document: MIL-F-8785C, table: VI, page: "21-22"}
+    verified: true
+    verification: vrows 92-106 (V2); grouping (I, IV) and (II, III) for Category A as on the scan
+    interpretation: >-
+      The required zeta_d is the larger of the minimum zeta_d and (minimum zeta_d*wnd + increase)/wnd,
+      capped at 0.7 for Class III, exactly as the table and its footnote print it. Where the table
+      prints no zeta_d*wnd minimum ("-": Level 1 CO/GA Class IV, and Level 3) no |phi/beta| increase
+      is applied.
+    notes: >-
+      Class III may be excepted from the minimum wnd, with approval, if 3.3.2 through 3.3.2.4.1,
+      3.3.5 and 3.3.9.4 are met. Category A: residual oscillations below +-3 mils.
+
+  - id: MIL-F-8785C 3.3.1.2
+    title: Roll mode time constant (Table VII)
+    metrics: [roll.tau]
+    applies: {requires_mode: roll}
+    cases:
+      - applies: {categories: [A], classes: [I, IV]}
+        levels: {1: [{metric: roll.tau, max: 1.0, unit: s}], 2: [{metric: roll.tau, max: 1.4, unit: s}], 3: [{metric: roll.tau, max: 10, unit: s}]}
+      - applies: {categories: [A], classes: [II, III]}
+        levels: {1: [{metric: roll.tau, max: 1.4, unit: s}], 2: [{metric: roll.tau, max: 3.0, unit: s}], 3: [{metric: roll.tau, max: 10, unit: s}]}
+      - applies: {categories: [B]}
+        levels: {1: [{metric: roll.tau, max: 1.4, unit: s}], 2: [{metric: roll.tau, max: 3.0, unit: s}], 3: [{metric: roll.tau, max: 10, unit: s}]}
+      - applies: {categories: [C], classes: [I, II-C, IV]}
+        levels: {1: [{metric: roll.tau, max: 1.0, unit: s}], 2: [{metric: roll.tau, max: 1.4, unit: s}], 3: [{metric: roll.tau, max: 10, unit: s}]}
+      - applies: {categories: [C], classes: [II-L, III]}
+        levels: {1: [{metric: roll.tau, max: 1.4, unit: s}], 2: [{metric: roll.tau, max: 3.0, unit: s}], 3: [{metric: roll.tau, max: 10, unit: s}]}
+    source: {document: MIL-F-8785C, table: VII, page: 23}
+    verified: true
+    verification: vrows 107-112 (V2)
+    notes: With a coupled roll-spiral oscillation there is no roll mode; 3.3.1.4 applies instead.
+
+  - id: MIL-F-8785C 3.3.1.3
+    title: Spiral stability, minimum time to double bank angle (Table VIII)
+    metrics: [spiral.time_to_double]
+    applies: {requires_mode: spiral}
+    cases:
+      - applies: {categories: [A, C]}
+        levels: {1: [{metric: spiral.time_to_double, min: 12, unit: s}], 2: [{metric: spiral.time_to_double, min: 8, unit: s}], 3: [{metric: spiral.time_to_double, min: 4, unit: s}]}
+      - applies: {categories: [B]}
+        levels: {1: [{metric: spiral.time_to_double, min: 20, unit: s}], 2: [{metric: spiral.time_to_double, min: 8, unit: s}], 3: [{metric: spiral.time_to_double, min: 4, unit: s}]}
+    source: {document: MIL-F-8785C, table: VIII, page: 23}
+    verified: true
+    verification: vrows 113-115 (V2). The table depends on Category only; Class-dependent rows and 12 s at Level 2 are MIL-F-8785B.
+    notes: After a bank disturbance of up to 20 deg, trimmed for wings-level zero-yaw-rate flight, cockpit controls free. A convergent spiral passes.
+
+  - id: MIL-F-8785C 3.3.1.4
+    title: Coupled roll-spiral oscillation
+    metrics: [roll_spiral.zeta_wn]
+    applies: {requires_mode: roll_spiral}
+    cases:
+      - applies: {categories: [A]}
+        prohibited: a coupled roll-spiral oscillation is not permitted in flight phases with more than gentle maneuvering (CO, GA)
+      - applies: {categories: [B, C]}
+        levels: {1: [{metric: roll_spiral.zeta_wn, min: 0.5, unit: rad/s}], 2: [{metric: roll_spiral.zeta_wn, min: 0.3, unit: rad/s}], 3: [{metric: roll_spiral.zeta_wn, min: 0.15, unit: rad/s}]}
+    source: {document: MIL-F-8785C, page: 23}
+    verified: true
+    verification: vrow 116 (V2)
+
+  - id: MIL-F-8785C 3.3.2.2
+    title: Roll-rate oscillations (roll rate at the first minimum after the first peak)
+    metrics: [roll_rate_oscillation.ratio]
+    cases:
+      - applies: {categories: [A, C]}
+        levels: {1: [{metric: roll_rate_oscillation.ratio, min: 60, unit: percent}], 2: [{metric: roll_rate_oscillation.ratio, min: 25, unit: percent}]}
+      - applies: {categories: [B]}
+        levels: {1: [{metric: roll_rate_oscillation.ratio, min: 25, unit: percent}], 2: [{metric: roll_rate_oscillation.ratio, min: 0, scale: 25, unit: percent}]}
+    source: {document: MIL-F-8785C, page: 24}
+    verified: true
+    verification: vrows 118-119 (V2)
+    notes: Yaw-control-free step roll command held until the bank angle has changed 90 deg or more; for all Levels the bank angle must always change in the commanded direction.
+
+  - id: MIL-F-8785C 3.3.2.2.1
+    title: Small-input roll-rate oscillations, p_osc/p_av (Figure 4)
+    kind: qualitative
+    source: {document: MIL-F-8785C, figure: "4", page: "24-25"}
+    verified: false
+    verification: vrows 120-125. Figure not digitised; plateau levels read on the scan.
+    notes: >-
+      Figure 4 boundary (a piecewise-linear function of the phase angle psi_beta) is not digitised.
+      Plateaus read on the scan: Cat A & C Level 1 about 0.25 (not 0.3 as one transcription says),
+      Cat A & C Level 2 = Cat B Level 1 about 0.60, Cat B Level 2 about 1.00; floors about 0.05,
+      0.10, 0.20.
+
+  - id: MIL-F-8785C 3.3.2.3
+    title: Bank-angle oscillations, phi_osc/phi_av (Figure 5)
+    kind: qualitative
+    source: {document: MIL-F-8785C, figure: "5", page: 25}
+    verified: false
+    verification: vrows 121-125. Figure not digitised.
+    notes: Same plateaus as Figure 4 (about 0.25, 0.60, 1.00); the boundary is not digitised.
+
+  - id: MIL-F-8785C 3.3.2.4
+    title: Sideslip excursions in rolls (delta beta / k)
+    metrics: [sideslip_excursion.adverse, sideslip_excursion.proverse]
+    cases:
+      - applies: {categories: [A]}
+        levels:
+          1: [{metric: sideslip_excursion.adverse, max: 6, unit: deg}, {metric: sideslip_excursion.proverse, max: 2, unit: deg}]
+          2: &beta_l2 [{metric: sideslip_excursion.adverse, max: 15, unit: deg}, {metric: sideslip_excursion.proverse, max: 4, unit: deg}]
+      - applies: {categories: [B, C]}
+        levels:
+          1: [{metric: sideslip_excursion.adverse, max: 10, unit: deg}, {metric: sideslip_excursion.proverse, max: 3, unit: deg}]
+          2: *beta_l2
+    source: {document: MIL-F-8785C, page: 24}
+    verified: true
+    verification: vrows 126-128
+    notes: k = (phi_t commanded)/(phi_t required by 3.3.4); delta beta is the largest sideslip change within 2 s or half a Dutch-roll period, whichever is greater (6.2.6).
+
+  - id: MIL-F-8785C 3.3.2.4.1
+    title: Sideslip excursions for small inputs (Figure 6)
+    kind: qualitative
+    source: {document: MIL-F-8785C, figure: "6", page: 26}
+    verified: false
+    verification: vrow 129. Figure not digitised.
+    notes: Commands up to a 60 deg bank change in Td or 2 s, whichever is longer; Figure 6 boundaries not digitised.
+
+  - id: MIL-F-8785C 3.3.2.5
+    title: Control of sideslip in rolls (pedal force to hold zero sideslip)
+    metrics: [pedal_force.roll_coordination]
+    cases:
+      - applies: {classes: [IV], categories: [A]}
+        levels: {1: [{metric: pedal_force.roll_coordination, max: 50, unit: lbf}], 2: [{metric: pedal_force.roll_coordination, max: 100, unit: lbf}], 3: [{metric: pedal_force.roll_coordination, max: 100, unit: lbf}]}
+      - levels: {1: [{metric: pedal_force.roll_coordination, max: 100, unit: lbf}], 2: [{metric: pedal_force.roll_coordination, max: 100, unit: lbf}], 3: [{metric: pedal_force.roll_coordination, max: 100, unit: lbf}]}
+    source: {document: MIL-F-8785C, page: 26}
+    verified: true
+    verification: vrow 130
+
+  - id: MIL-F-8785C 3.3.2.6
+    title: Turn coordination (pedal force in steady coordinated turns; roll force with yaw controls free)
+    metrics: [pedal_force.turn, roll_force.turn_free]
+    cases:
+      - applies: {controller: [centerstick, sidestick]}
+        levels:
+          1: [{metric: pedal_force.turn, max: 40, unit: lbf}, {metric: roll_force.turn_free, max: 5, unit: lbf}]
+          2: [{metric: pedal_force.turn, max: 40, unit: lbf}, {metric: roll_force.turn_free, max: 5, unit: lbf}]
+      - applies: {controller: [wheel]}
+        levels:
+          1: [{metric: pedal_force.turn, max: 40, unit: lbf}, {metric: roll_force.turn_free, max: 10, unit: lbf}]
+          2: [{metric: pedal_force.turn, max: 40, unit: lbf}, {metric: roll_force.turn_free, max: 10, unit: lbf}]
+    source: {document: MIL-F-8785C, page: 26}
+    verified: true
+    verification: vrows 131-133
+    notes: Turns at 60 deg bank (Class IV), 45 deg (Classes I and II), 30 deg (Class III).
+
+  # ------------------------------------------------------------------ 3.3.4 roll performance
+  - id: MIL-F-8785C 3.3.4
+    title: Roll performance, Classes I and II (Table IXa)
+    metrics: [roll_performance.time_to_bank_60, roll_performance.time_to_bank_45, roll_performance.time_to_bank_30, roll_performance.time_to_bank_25]
+    applies: {classes: [I, II]}
+    cases:
+      - applies: {classes: [I], categories: [A]}
+        levels: {1: [{metric: roll_performance.time_to_bank_60, max: 1.3, unit: s}], 2: [{metric: roll_performance.time_to_bank_60, max: 1.7, unit: s}], 3: [{metric: roll_performance.time_to_bank_60, max: 2.6, unit: s}]}
+      - applies: {classes: [I], categories: [B]}
+        levels: {1: [{metric: roll_performance.time_to_bank_60, max: 1.7, unit: s}], 2: [{metric: roll_performance.time_to_bank_60, max: 2.5, unit: s}], 3: [{metric: roll_performance.time_to_bank_60, max: 3.4, unit: s}]}
+      - applies: {classes: [I], categories: [C]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.3, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 1.8, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 2.6, unit: s}]}
+      - applies: {classes: [II], categories: [A]}
+        levels: {1: [{metric: roll_performance.time_to_bank_45, max: 1.4, unit: s}], 2: [{metric: roll_performance.time_to_bank_45, max: 1.9, unit: s}], 3: [{metric: roll_performance.time_to_bank_45, max: 2.8, unit: s}]}
+      - applies: {classes: [II], categories: [B]}
+        levels: {1: [{metric: roll_performance.time_to_bank_45, max: 1.9, unit: s}], 2: [{metric: roll_performance.time_to_bank_45, max: 2.8, unit: s}], 3: [{metric: roll_performance.time_to_bank_45, max: 3.8, unit: s}]}
+      - applies: {classes: [II-L], categories: [C]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.8, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 2.5, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 3.6, unit: s}]}
+      - applies: {classes: [II-C], categories: [C]}
+        levels: {1: [{metric: roll_performance.time_to_bank_25, max: 1.0, unit: s}], 2: [{metric: roll_performance.time_to_bank_25, max: 1.5, unit: s}], 3: [{metric: roll_performance.time_to_bank_25, max: 2.0, unit: s}]}
+    source: {document: MIL-F-8785C, table: IXa, page: 27}
+    verified: true
+    verification: vrows 134-143 (V2)
+    notes: >-
+      Time from the first application of control force, abrupt inputs, pitch controls fixed,
+      both ways, from wings level and from steady bank. Pedals may reduce sideslip that retards
+      the roll, except for carrier-based airplanes in Category C (Levels 1 and 2). TO times may
+      be scaled by the roll-inertia ratio (weights up to the maximum landing weight).
+
+  - id: MIL-F-8785C 3.3.4.1
+    title: Roll performance, Class IV (Table IXb)
+    metrics: [roll_performance.time_to_bank_30, roll_performance.time_to_bank_50, roll_performance.time_to_bank_90]
+    applies: {classes: [IV], not_phases: [CO]}
+    cases:
+      - applies: {categories: [A], speed_ranges: [VL]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.1, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 1.6, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 2.6, unit: s}]}
+      - applies: {categories: [A], speed_ranges: [L]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.1, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 1.5, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 2.0, unit: s}]}
+      - applies: {categories: [A], speed_ranges: [M]}
+        levels: {1: [{metric: roll_performance.time_to_bank_90, max: 1.3, unit: s}], 2: [{metric: roll_performance.time_to_bank_90, max: 1.7, unit: s}], 3: [{metric: roll_performance.time_to_bank_90, max: 2.6, unit: s}]}
+      - applies: {categories: [A], speed_ranges: [H]}
+        levels: {1: [{metric: roll_performance.time_to_bank_50, max: 1.1, unit: s}], 2: [{metric: roll_performance.time_to_bank_50, max: 1.3, unit: s}], 3: [{metric: roll_performance.time_to_bank_50, max: 2.6, unit: s}]}
+      - applies: {categories: [B], speed_ranges: [VL]}
+        levels: {1: [{metric: roll_performance.time_to_bank_90, max: 2.0, unit: s}], 2: [{metric: roll_performance.time_to_bank_90, max: 2.8, unit: s}], 3: [{metric: roll_performance.time_to_bank_90, max: 3.7, unit: s}]}
+      - applies: {categories: [B], speed_ranges: [L, M, H]}
+        levels: {1: [{metric: roll_performance.time_to_bank_90, max: 1.7, unit: s}], 2: [{metric: roll_performance.time_to_bank_90, max: 2.5, unit: s}], 3: [{metric: roll_performance.time_to_bank_90, max: 3.4, unit: s}]}
+      - applies: {categories: [C]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.1, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 1.3, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 2.0, unit: s}]}
+    source: {document: MIL-F-8785C, table: IXb, page: "27-28"}
+    verified: true
+    verification: vrows 144-153 (V2)
+    notes: >-
+      Speed ranges (EAS): VL Vo_min <= V < Vmin + 20 kt; L Vmin + 20 kt (or Vo_min, the greater)
+      <= V < 1.4 Vmin; M 1.4 Vo_min <= V < 0.7 Vmax (or Vo_max, the less); H above, to Vo_max
+      (Level 1); Levels 2 and 3 use Vmin/Vmax. CO uses Tables IXc/IXd (3.3.4.1.1); GA with large
+      external stores may be relaxed to Table IXe (3.3.4.1.2).
+
+  - id: MIL-F-8785C 3.3.4.1.1 (Table IXc)
+    title: Roll performance, Class IV, flight phase CO, rolls from 1 g (Table IXc)
+    metrics: [roll_performance.time_to_bank_30, roll_performance.time_to_bank_90, roll_performance.time_to_bank_180, roll_performance.time_to_bank_360]
+    applies: {classes: [IV], phases: [CO]}
+    cases:
+      - applies: {speed_ranges: [VL]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.0, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 1.6, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 2.5, unit: s}]}
+      - applies: {speed_ranges: [L]}
+        levels:
+          1: [{metric: roll_performance.time_to_bank_90, max: 1.4, unit: s}, {metric: roll_performance.time_to_bank_180, max: 2.3, unit: s}, {metric: roll_performance.time_to_bank_360, max: 4.1, unit: s}]
+          2: [{metric: roll_performance.time_to_bank_30, max: 1.3, unit: s}]
+          3: [{metric: roll_performance.time_to_bank_30, max: 2.0, unit: s}]
+      - applies: {speed_ranges: [M]}
+        levels:
+          1: [{metric: roll_performance.time_to_bank_90, max: 1.0, unit: s}, {metric: roll_performance.time_to_bank_180, max: 1.6, unit: s}, {metric: roll_performance.time_to_bank_360, max: 2.8, unit: s}]
+          2: [{metric: roll_performance.time_to_bank_90, max: 1.3, unit: s}, {metric: roll_performance.time_to_bank_180, max: 2.0, unit: s}, {metric: roll_performance.time_to_bank_360, max: 3.4, unit: s}]
+          3: [{metric: roll_performance.time_to_bank_90, max: 1.7, unit: s}, {metric: roll_performance.time_to_bank_180, max: 3.0, unit: s}]
+      - applies: {speed_ranges: [H]}
+        levels:
+          1: [{metric: roll_performance.time_to_bank_90, max: 1.4, unit: s}, {metric: roll_performance.time_to_bank_180, max: 2.3, unit: s}, {metric: roll_performance.time_to_bank_360, max: 4.1, unit: s}]
+          2: [{metric: roll_performance.time_to_bank_90, max: 1.7, unit: s}, {metric: roll_performance.time_to_bank_180, max: 2.6, unit: s}, {metric: roll_performance.time_to_bank_360, max: 4.4, unit: s}]
+          3: [{metric: roll_performance.time_to_bank_90, max: 2.1, unit: s}]
+    source: {document: MIL-F-8785C, table: IXc, page: 29}
+    verified: true
+    verification: vrows 154-163. Row alignment resolved on the deskewed scan (Level 3 M 180 deg = 3.0 is on the M row).
+
+  - id: MIL-F-8785C 3.3.4.1.1 (Table IXd)
+    title: Roll performance, Class IV, flight phase CO, rolls from 0.8 n_o(-) to 0.8 n_o(+) (Table IXd)
+    metrics: [roll_performance_loaded.time_to_bank_30, roll_performance_loaded.time_to_bank_50, roll_performance_loaded.time_to_bank_90, roll_performance_loaded.time_to_bank_180]
+    applies: {classes: [IV], phases: [CO]}
+    cases:
+      - applies: {speed_ranges: [VL]}
+        levels: {1: [{metric: roll_performance_loaded.time_to_bank_30, max: 1.0, unit: s}], 2: [{metric: roll_performance_loaded.time_to_bank_30, max: 1.6, unit: s}], 3: [{metric: roll_performance_loaded.time_to_bank_30, max: 2.5, unit: s}]}
+      - applies: {speed_ranges: [L]}
+        levels: {1: [{metric: roll_performance_loaded.time_to_bank_50, max: 1.1, unit: s}], 2: [{metric: roll_performance_loaded.time_to_bank_30, max: 1.3, unit: s}], 3: [{metric: roll_performance_loaded.time_to_bank_30, max: 2.0, unit: s}]}
+      - applies: {speed_ranges: [M]}
+        levels:
+          1: [{metric: roll_performance_loaded.time_to_bank_90, max: 1.1, unit: s}, {metric: roll_performance_loaded.time_to_bank_180, max: 2.2, unit: s}]
+          2: [{metric: roll_performance_loaded.time_to_bank_90, max: 1.4, unit: s}, {metric: roll_performance_loaded.time_to_bank_180, max: 2.8, unit: s}]
+          3: [{metric: roll_performance_loaded.time_to_bank_90, max: 1.7, unit: s}, {metric: roll_performance_loaded.time_to_bank_180, max: 3.4, unit: s}]
+      - applies: {speed_ranges: [H]}
+        levels: {1: [{metric: roll_performance_loaded.time_to_bank_50, max: 1.0, unit: s}], 2: [{metric: roll_performance_loaded.time_to_bank_50, max: 1.4, unit: s}], 3: [{metric: roll_performance_loaded.time_to_bank_50, max: 1.7, unit: s}]}
+    source: {document: MIL-F-8785C, table: IXd, page: 29}
+    verified: true
+    verification: vrows 164-172
+
+  - id: MIL-F-8785C 3.3.4.1.2
+    title: Roll performance, Class IV, flight phase GA with large external stores (Table IXe)
+    metrics: [roll_performance_loaded.time_to_bank_30, roll_performance_loaded.time_to_bank_50, roll_performance_loaded.time_to_bank_90, roll_performance_loaded.time_to_bank_180]
+    applies: {classes: [IV], phases: [GA]}
+    cases:
+      - applies: {speed_ranges: [VL]}
+        levels: {1: [{metric: roll_performance_loaded.time_to_bank_30, max: 1.5, unit: s}], 2: [{metric: roll_performance_loaded.time_to_bank_30, max: 2.8, unit: s}], 3: [{metric: roll_performance_loaded.time_to_bank_30, max: 4.4, unit: s}]}
+      - applies: {speed_ranges: [L]}
+        levels: {1: [{metric: roll_performance_loaded.time_to_bank_50, max: 1.7, unit: s}], 2: [{metric: roll_performance_loaded.time_to_bank_30, max: 2.2, unit: s}], 3: [{metric: roll_performance_loaded.time_to_bank_30, max: 3.8, unit: s}]}
+      - applies: {speed_ranges: [M]}
+        levels:
+          1: [{metric: roll_performance_loaded.time_to_bank_90, max: 1.7, unit: s}, {metric: roll_performance_loaded.time_to_bank_180, max: 3.0, unit: s}]
+          2: [{metric: roll_performance_loaded.time_to_bank_90, max: 2.4, unit: s}, {metric: roll_performance_loaded.time_to_bank_180, max: 4.2, unit: s}]
+          3: [{metric: roll_performance_loaded.time_to_bank_90, max: 3.4, unit: s}, {metric: roll_performance_loaded.time_to_bank_180, max: 6.0, unit: s}]
+      - applies: {speed_ranges: [H]}
+        levels: {1: [{metric: roll_performance_loaded.time_to_bank_50, max: 1.5, unit: s}], 2: [{metric: roll_performance_loaded.time_to_bank_50, max: 2.4, unit: s}], 3: [{metric: roll_performance_loaded.time_to_bank_50, max: 3.4, unit: s}]}
+    source: {document: MIL-F-8785C, table: IXe, page: 30}
+    verified: true
+    verification: vrows 173-175. Level 1 L is printed in the 50 deg column.
+    notes: The floor when Table IXb is relaxed for large external-store complements; rolls started between 0.8 n_o(-) and 0.8 n_o(+).
+
+  - id: MIL-F-8785C 3.3.4.1.3
+    title: Roll sensitivity, stick-controlled Class IV airplanes
+    metrics: [roll_sensitivity]
+    applies: {classes: [IV], controller: [centerstick, sidestick]}
+    cases:
+      - applies: {categories: [A]}
+        levels: {1: [{metric: roll_sensitivity, max: 15, unit: deg/lbf, label: "bank in 1 s per lb"}], 2: [{metric: roll_sensitivity, max: 25, unit: deg/lbf}]}
+      - applies: {categories: [C]}
+        levels: {1: [{metric: roll_sensitivity, max: 7.5, unit: deg/lbf, label: "bank in 1 s per lb"}], 2: [{metric: roll_sensitivity, max: 12.5, unit: deg/lbf}]}
+    source: {document: MIL-F-8785C, page: 28}
+    verified: true
+    verification: vrows 176-177
+    notes: Breakout force excluded; governs where it conflicts with 3.3.4.3.
+
+  - id: MIL-F-8785C 3.3.4.2
+    title: Roll performance, Class III (Table IXf, time to 30 deg)
+    metrics: [roll_performance.time_to_bank_30]
+    applies: {classes: [III]}
+    cases:
+      - applies: {categories: [A], speed_ranges: [L]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.8, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 2.4, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 3.0, unit: s}]}
+      - applies: {categories: [A], speed_ranges: [M]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 1.5, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 2.0, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 3.0, unit: s}]}
+      - applies: {categories: [A], speed_ranges: [H]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 2.0, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 2.5, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 3.0, unit: s}]}
+      - applies: {categories: [B], speed_ranges: [L, H]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 2.3, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 3.9, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 5.0, unit: s}]}
+      - applies: {categories: [B], speed_ranges: [M]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 2.0, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 3.3, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 5.0, unit: s}]}
+      - applies: {categories: [C]}
+        levels: {1: [{metric: roll_performance.time_to_bank_30, max: 2.5, unit: s}], 2: [{metric: roll_performance.time_to_bank_30, max: 4.0, unit: s}], 3: [{metric: roll_performance.time_to_bank_30, max: 6.0, unit: s}]}
+    source: {document: MIL-F-8785C, table: IXf, page: 30}
+    verified: true
+    verification: vrows 178-187 (V2)
+    notes: >-
+      Speed ranges: L Vo_min <= V < 1.8 Vmin; M 1.8 Vmin (or Vo_min, the greater) <= V < 0.7 Vmax
+      (or Vo_max, the less); H 0.7 Vmax (or Vo_max) <= V <= Vo_max (Level 1; Levels 2 and 3 use
+      Vmin/Vmax).
+
+  - id: MIL-F-8785C 3.3.4.3
+    title: Roll control forces (Table X, maximum force to meet 3.3.4 to 3.3.4.2)
+    metrics: [roll_force]
+    cases:
+      - applies: {controller: [centerstick, sidestick], classes: [I, II-C, IV], categories: [A, B]}
+        levels: {1: [{metric: roll_force, max: 20, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+      - applies: {controller: [centerstick, sidestick], classes: [I, II-C, IV], categories: [C]}
+        levels: {1: [{metric: roll_force, max: 20, unit: lbf}], 2: [{metric: roll_force, max: 20, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+      - applies: {controller: [centerstick, sidestick], classes: [II-L, III], categories: [A, B]}
+        levels: {1: [{metric: roll_force, max: 25, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+      - applies: {controller: [centerstick, sidestick], classes: [II-L, III], categories: [C]}
+        levels: {1: [{metric: roll_force, max: 25, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+      - applies: {controller: [wheel], classes: [I, II-C, IV], categories: [A, B]}
+        levels: {1: [{metric: roll_force, max: 40, unit: lbf}], 2: [{metric: roll_force, max: 60, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+      - applies: {controller: [wheel], classes: [I, II-C, IV], categories: [C]}
+        levels: {1: [{metric: roll_force, max: 20, unit: lbf}], 2: [{metric: roll_force, max: 20, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+      - applies: {controller: [wheel], classes: [II-L, III], categories: [A, B]}
+        levels: {1: [{metric: roll_force, max: 50, unit: lbf}], 2: [{metric: roll_force, max: 60, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+      - applies: {controller: [wheel], classes: [II-L, III], categories: [C]}
+        levels: {1: [{metric: roll_force, max: 25, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+    source: {document: MIL-F-8785C, table: X, page: 31}
+    verified: true
+    verification: vrows 188-197
+    notes: The force must also be no less than the breakout force plus 1/4 (Level 1), 1/8 (Level 2) or 0 (Level 3) of the Table X value.
+
+  - id: MIL-F-8785C 3.3.4.5
+    title: Wheel throw needed for the roll performance
+    metrics: [wheel_throw]
+    applies: {controller: [wheel]}
+    levels: {1: [{metric: wheel_throw, max: 60, unit: deg}], 2: [{metric: wheel_throw, max: 60, unit: deg}], 3: [{metric: wheel_throw, max: 60, unit: deg}]}
+    source: {document: MIL-F-8785C, page: 31}
+    verified: true
+    verification: vrow 198 (the image shows 80, the OCR 60, for the relaxed value)
+    notes: Each way; may be relaxed to 80 deg for completely mechanical systems.
+
+  # ------------------------------------------------------------------ 3.3.5 to 3.3.8
+  - id: MIL-F-8785C 3.3.5.1
+    title: Directional control with speed change (pedal force, no retrim)
+    metrics: [pedal_force.speed_change]
+    cases:
+      - applies: {propulsion: [propeller]}
+        levels: {1: [{metric: pedal_force.speed_change, max: 100, unit: lbf}], 2: [{metric: pedal_force.speed_change, max: 100, unit: lbf}], 3: [{metric: pedal_force.speed_change, max: 180, unit: lbf}]}
+      - applies: {propulsion: [jet]}
+        levels: {1: [{metric: pedal_force.speed_change, max: 40, unit: lbf}], 2: [{metric: pedal_force.speed_change, max: 40, unit: lbf}], 3: [{metric: pedal_force.speed_change, max: 180, unit: lbf}]}
+    source: {document: MIL-F-8785C, page: "31-32"}
+    verified: true
+    verification: vrows 199-201
+    notes: Propeller airplanes over +-30 % of trim speed or +-100 kt EAS, whichever is less.
+
+  - id: MIL-F-8785C 3.3.5.1.1
+    title: Directional control with asymmetric loading
+    metrics: [pedal_force.asymmetric_loading]
+    levels: {1: [{metric: pedal_force.asymmetric_loading, max: 100, unit: lbf}], 2: [{metric: pedal_force.asymmetric_loading, max: 100, unit: lbf}], 3: [{metric: pedal_force.asymmetric_loading, max: 180, unit: lbf}]}
+    source: {document: MIL-F-8785C, page: 32}
+    verified: true
+    verification: vrow 202
+
+  - id: MIL-F-8785C 3.3.5.2
+    title: Directional control in wave-off (go-around)
+    metrics: [pedal_force.wave_off]
+    cases:
+      - applies: {propulsion: [propeller], classes: [IV, II-C]}
+        levels: {1: [{metric: pedal_force.wave_off, max: 100, unit: lbf}], 2: [{metric: pedal_force.wave_off, max: 100, unit: lbf}], 3: [{metric: pedal_force.wave_off, max: 180, unit: lbf}]}
+      - levels: {1: [{metric: pedal_force.wave_off, max: 40, unit: lbf}], 2: [{metric: pedal_force.wave_off, max: 40, unit: lbf}], 3: [{metric: pedal_force.wave_off, max: 180, unit: lbf}]}
+    source: {document: MIL-F-8785C, page: 32}
+    verified: true
+    verification: vrows 203-204 (the scan says trimmed at Vo_min(PA))
+    notes: From speeds down to Vs(PA); bank up to 5 deg allowed at all Levels.
+
+  - id: MIL-F-8785C 3.3.6
+    title: Sideslip test range
+    kind: note
+    source: {document: MIL-F-8785C, page: 32}
+    verified: true
+    verification: vrow 205
+    notes: Steady zero-yaw-rate sideslips up to full pedal, 250 lb pedal force, or maximum roll control, whichever comes first.
+
+  - id: MIL-F-8785C 3.3.6.1
+    title: Yawing moments in steady sideslips (linearity of sideslip with pedal)
+    kind: qualitative
+    source: {document: MIL-F-8785C, page: 32}
+    verified: true
+    verification: vrow 206
+    notes: Right pedal gives left sideslip; for Levels 1 and 2 sideslip essentially linear with pedal deflection over +-15 deg and with pedal force over +-10 deg; pedal force never zero.
+
+  - id: MIL-F-8785C 3.3.6.3.2
+    title: Positive effective dihedral limit
+    metrics: [roll_control.dihedral_fraction, roll_force.dihedral]
+    cases:
+      - applies: {controller: [centerstick, sidestick]}
+        levels:
+          1: [{metric: roll_control.dihedral_fraction, max: 0.75}, {metric: roll_force.dihedral, max: 10, unit: lbf}]
+          2: [{metric: roll_control.dihedral_fraction, max: 0.75}, {metric: roll_force.dihedral, max: 10, unit: lbf}]
+      - applies: {controller: [wheel]}
+        levels:
+          1: [{metric: roll_control.dihedral_fraction, max: 0.75}, {metric: roll_force.dihedral, max: 20, unit: lbf}]
+          2: [{metric: roll_control.dihedral_fraction, max: 0.75}, {metric: roll_force.dihedral, max: 20, unit: lbf}]
+    source: {document: MIL-F-8785C, page: 33}
+    verified: true
+    verification: vrow 207
+
+  - id: MIL-F-8785C 3.3.7
+    title: Take-off and landing in crosswinds (Table XI)
+    metrics: [crosswind.capability, pedal_force.crosswind]
+    cases:
+      - applies: {classes: [I]}
+        levels:
+          1: [{metric: crosswind.capability, min: 20, unit: kt}, {metric: pedal_force.crosswind, max: 100, unit: lbf}]
+          2: [{metric: crosswind.capability, min: 20, unit: kt}, {metric: pedal_force.crosswind, max: 180, unit: lbf}]
+          3: [{metric: crosswind.capability, min: 10, unit: kt}, {metric: pedal_force.crosswind, max: 180, unit: lbf}]
+      - applies: {classes: [II, III, IV]}
+        levels:
+          1: [{metric: crosswind.capability, min: 30, unit: kt}, {metric: pedal_force.crosswind, max: 100, unit: lbf}]
+          2: [{metric: crosswind.capability, min: 30, unit: kt}, {metric: pedal_force.crosswind, max: 180, unit: lbf}]
+          3: [{metric: crosswind.capability, min: 15, unit: kt}, {metric: pedal_force.crosswind, max: 180, unit: lbf}]
+    source: {document: MIL-F-8785C, table: XI, page: 33}
+    verified: true
+    verification: vrows 208-210
+    notes: Water-based airplanes 20 kt (Levels 1 and 2), 10 kt (Level 3). Roll forces within the limits the scan cites as 3.3.4.2.
+
+  - id: MIL-F-8785C 3.3.7.1
+    title: Final approach in crosswinds (sideslip capability)
+    metrics: [crosswind.sideslip_capability, roll_force.crosswind, roll_control.crosswind_fraction]
+    applies: {phases: [PA]}
+    levels:
+      1: [{metric: crosswind.sideslip_capability, min: 10, unit: deg}, {metric: roll_force.crosswind, max: 10, unit: lbf}, {metric: roll_control.crosswind_fraction, max: 0.75}]
+      2: [{metric: crosswind.sideslip_capability, min: 10, unit: deg}, {metric: roll_force.crosswind, max: 20, unit: lbf}]
+      3: [{metric: crosswind.sideslip_capability, min: 10, unit: deg}, {metric: roll_force.crosswind, max: 20, unit: lbf}]
+    source: {document: MIL-F-8785C, page: 33}
+    verified: true
+    verification: "vrows 211-213 (\"shall not exceed either 10 pounds or 75 percent\": both apply)"
+    notes: Not required of land-based airplanes with crosswind landing gear or built to land crabbed.
+
+  - id: MIL-F-8785C 3.3.7.3
+    title: Taxiing wind speed limits
+    kind: qualitative
+    source: {document: MIL-F-8785C, page: 34}
+    verified: true
+    verification: vrow 214
+    notes: Taxi at any angle to a 35 kt wind (Class I) or 45 kt wind (Classes II, III, IV); a ground-handling demonstration.
+
+  - id: MIL-F-8785C 3.3.8
+    title: Lateral-directional control in dives
+    metrics: [roll_force.dive, pedal_force.dive]
+    cases:
+      - applies: {propulsion: [propeller]}
+        levels: &dive_prop {1: [{metric: roll_force.dive, max: 20, unit: lbf}, {metric: pedal_force.dive, max: 180, unit: lbf}], 2: [{metric: roll_force.dive, max: 20, unit: lbf}, {metric: pedal_force.dive, max: 180, unit: lbf}], 3: [{metric: roll_force.dive, max: 20, unit: lbf}, {metric: pedal_force.dive, max: 180, unit: lbf}]}
+      - applies: {propulsion: [jet]}
+        levels: {1: [{metric: roll_force.dive, max: 10, unit: lbf}, {metric: pedal_force.dive, max: 50, unit: lbf}], 2: [{metric: roll_force.dive, max: 10, unit: lbf}, {metric: pedal_force.dive, max: 50, unit: lbf}], 3: [{metric: roll_force.dive, max: 10, unit: lbf}, {metric: pedal_force.dive, max: 50, unit: lbf}]}
+    source: {document: MIL-F-8785C, page: 34}
+    verified: true
+    verification: vrows 215-216 (in the Service Flight Envelope)
+
+  # ------------------------------------------------------------------ 3.3.9 asymmetric thrust
+  - id: MIL-F-8785C 3.3.9.1
+    title: Thrust loss during the take-off run
+    metrics: [engine_out.runway_deviation, engine_out.pedal_force]
+    applies: {engines_min: 2}
+    levels:
+      1: &to_run [{metric: engine_out.runway_deviation, max: 30, unit: ft}, {metric: engine_out.pedal_force, max: 180, unit: lbf}]
+      2: *to_run
+      3: *to_run
+    source: {document: MIL-F-8785C, page: 34}
+    verified: true
+    verification: vrows 217-218
+
+  - id: MIL-F-8785C 3.3.9.2
+    title: Thrust loss after take-off (straight flight with the critical engine failed)
+    metrics: [engine_out.pedal_force, engine_out.roll_control_fraction, engine_out.bank]
+    applies: {engines_min: 2}
+    levels:
+      1: &after_to [{metric: engine_out.pedal_force, max: 180, unit: lbf}, {metric: engine_out.roll_control_fraction, max: 0.75}, {metric: engine_out.bank, max: 5, unit: deg, label: "away from the inoperative engine"}]
+      2: *after_to
+      3: *after_to
+    source: {document: MIL-F-8785C, page: 35}
+    verified: true
+    verification: vrows 219-221 (both the roll-force limits and 75 % apply)
+    notes: Vmin(TO) to Vmax(TO) and through the climb-out, no configuration change; roll force also within the Table X limits (printed as 3.3.4.2).
+
+  - id: MIL-F-8785C 3.3.9.3
+    title: Transient after a thrust loss
+    kind: qualitative
+    source: {document: MIL-F-8785C, page: 35}
+    verified: true
+    verification: vrow 222
+    notes: Dangerous conditions avoidable by pilot action after a realistic delay of at least 1 s.
+
+  - id: MIL-F-8785C 3.3.9.4
+    title: Asymmetric thrust, yaw controls free
+    kind: qualitative
+    source: {document: MIL-F-8785C, page: 35}
+    verified: true
+    verification: vrow 223
+    notes: Above 1.4 Vmin, directional balance in steady straight flight with yaw controls free; roll forces within the Level 2 upper limits (Levels 1, 2) or Level 3 limits.
+
+  - id: MIL-F-8785C 3.3.9.5
+    title: Two engines inoperative
+    kind: qualitative
+    source: {document: MIL-F-8785C, page: 35}
+    verified: true
+    notes: The transient after failure of the most critical remaining engine must be stoppable; no number.
+
+  # ------------------------------------------------------------------ 3.5 flight control system
+  - id: MIL-F-8785C 3.5.2.1
+    title: Control breakout forces (Table XII)
+    metrics: [breakout.pitch, breakout.roll, breakout.yaw]
+    cases:
+      - applies: {controller: [centerstick, sidestick], classes: [I, II-C, IV]}
+        levels:
+          1: &bo_s1 [{metric: breakout.pitch, min: 0.5, max: 3, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 2, unit: lbf}, {metric: breakout.yaw, min: 1, max: 7, unit: lbf}]
+          2: *bo_s1
+          3: [{metric: breakout.pitch, min: 0.5, max: 6, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 4, unit: lbf}, {metric: breakout.yaw, min: 1, max: 14, unit: lbf}]
+      - applies: {controller: [centerstick, sidestick], classes: [II-L, III]}
+        levels:
+          1: &bo_s2 [{metric: breakout.pitch, min: 0.5, max: 5, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 4, unit: lbf}, {metric: breakout.yaw, min: 1, max: 14, unit: lbf}]
+          2: *bo_s2
+          3: [{metric: breakout.pitch, min: 0.5, max: 10, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 8, unit: lbf}, {metric: breakout.yaw, min: 1, max: 28, unit: lbf}]
+      - applies: {controller: [wheel], classes: [I, II-C, IV]}
+        levels:
+          1: &bo_w1 [{metric: breakout.pitch, min: 0.5, max: 4, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 3, unit: lbf}, {metric: breakout.yaw, min: 1, max: 7, unit: lbf}]
+          2: *bo_w1
+          3: [{metric: breakout.pitch, min: 0.5, max: 8, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 6, unit: lbf}, {metric: breakout.yaw, min: 1, max: 14, unit: lbf}]
+      - applies: {controller: [wheel], classes: [II-L, III]}
+        levels:
+          1: &bo_w2 [{metric: breakout.pitch, min: 0.5, max: 7, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 6, unit: lbf}, {metric: breakout.yaw, min: 1, max: 14, unit: lbf}]
+          2: *bo_w2
+          3: [{metric: breakout.pitch, min: 0.5, max: 14, unit: lbf}, {metric: breakout.roll, min: 0.5, max: 12, unit: lbf}, {metric: breakout.yaw, min: 1, max: 28, unit: lbf}]
+    source: {document: MIL-F-8785C, table: XII, page: 41}
+    verified: true
+    verification: vrows 224-228 (upper limits doubled for Level 3)
+
+  - id: MIL-F-8785C 3.5.3 (Table XIII)
+    title: Allowable control-surface lag (Table XIII)
+    metrics: [surface_lag]
+    cases:
+      - applies: {categories: [A, C]}
+        levels: {1: [{metric: surface_lag, max: 15, unit: deg}], 2: [{metric: surface_lag, max: 30, unit: deg}], 3: [{metric: surface_lag, max: 60, unit: deg}]}
+      - applies: {categories: [B]}
+        levels: {1: [{metric: surface_lag, max: 30, unit: deg}], 2: [{metric: surface_lag, max: 45, unit: deg}], 3: [{metric: surface_lag, max: 60, unit: deg}]}
+    source: {document: MIL-F-8785C, table: XIII, page: "41-42"}
+    verified: true
+    verification: vrows 229-231
+    notes: Up to the larger of omega_sp and 2 rad/s (pitch), the largest of omega_nd, 1/tau_R and 2 rad/s (roll, yaw).
+
+  - id: MIL-F-8785C 3.5.3 (Table XIV)
+    title: Allowable airplane response delay (Table XIV)
+    metrics: [equivalent_time_delay]
+    levels: {1: [{metric: equivalent_time_delay, max: 0.10, unit: s}], 2: [{metric: equivalent_time_delay, max: 0.20, unit: s}], 3: [{metric: equivalent_time_delay, max: 0.25, unit: s}]}
+    source: {document: MIL-F-8785C, table: XIV, page: "41-42"}
+    verified: true
+    verification: vrow 232 (V2)
+    notes: Delay of the response to a pilot step force input; also the equivalent time delay of an equivalent-system match.

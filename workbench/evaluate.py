@@ -1,0 +1,333 @@
+"""Evaluation: catalogue records x one condition's metrics -> graded findings.
+
+For each record of every document in the aircraft's basis, the first *case* whose
+applicability matches the condition is evaluated: each Level's conditions (limits on
+metrics, numbers or simpleeval formulas) are checked in order, and the achieved Level is
+the best one whose conditions all hold (``None``: worse than Level 3). Pass/fail
+documents (the civil rules) have one ``pass`` set instead of Levels.
+
+The finding's ``margin`` is the signed distance to the nearest boundary of the required
+Level, normalised by the limit (or by the condition's ``scale`` where the limit is 0),
+positive inside. A finding that cannot be computed is ``not-evaluated`` with the missing
+inputs named; one whose applicability excludes the condition is ``not-applicable``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from types import SimpleNamespace
+from typing import Any
+
+from simpleeval import EvalWithCompoundTypes, InvalidExpression
+
+from .catalogue import FUNCTIONS, Applies, Case, Catalogue, Condition, Record, formula_names, unit_factor
+from .metrics import DECLARED, Metric
+
+__all__ = ["Context", "evaluate_record", "evaluate_condition", "applicable_records", "STATUSES"]
+
+STATUSES = ("pass", "fail", "not-evaluated", "not-applicable")
+
+
+@dataclass(frozen=True)
+class Context:
+    """What a record may depend on, for one condition."""
+
+    aircraft_class: str
+    category: str
+    phase: str
+    metrics: dict[str, Metric]
+    altitude: float | None = None  # ft
+    weight: float | None = None  # lbf
+    required_level: int = 1
+    modes: frozenset[str] = frozenset()
+    controller: str | None = None
+    engines: int | None = None
+    n_L: float | None = None
+    speed_range: str | None = None
+    part23_category: str | None = None
+    propulsion: str | None = None
+    axes: frozenset[str] = frozenset({"longitudinal", "lateral"})  # axes with a model
+    estimated_inputs: tuple[str, ...] = ()
+    missing_notes: dict[str, str] = field(default_factory=dict)  # data name -> how to provide it
+
+
+class _Missing(Exception):
+    pass
+
+
+_LON_MODES = ("short_period", "phugoid", "third_oscillatory", "pitch_subsidence", "speed_subsidence")
+
+_NEEDS = {
+    "controller": "the controller type (controls.controller: wheel, centerstick or sidestick)",
+    "engines": "the engines (engines block)",
+    "speed_range": "the speed range (speeds: Vmin, Vmax, Vo_min, Vo_max)",
+    "n_L": "the limit load factor (limits.n_limit)",
+    "part23_category": "the Part 23 category (part23_category)",
+    "propulsion": "the propulsion type (engines: propeller or jet)",
+    "altitude": "the altitude",
+    "weight": "the weight",
+}
+
+
+def _class_match(token: str, klass: str) -> bool:
+    return klass == token or (token == "II" and klass in ("II-L", "II-C"))
+
+
+def _applies(a: Applies, ctx: Context) -> str | None:
+    """None when ``a`` admits the condition, else why not; raises _Missing for unknown data."""
+    if a.classes is not None and not any(_class_match(t, ctx.aircraft_class) for t in a.classes):
+        return f"applies to Classes {', '.join(a.classes)}; this airplane is Class {ctx.aircraft_class}"
+    if a.categories is not None and ctx.category not in a.categories:
+        return f"applies to Category {', '.join(a.categories)}; this condition is Category {ctx.category}"
+    if a.phases is not None and ctx.phase not in a.phases:
+        return f"applies to flight phases {', '.join(a.phases)}; this condition is {ctx.phase}"
+    if a.not_phases is not None and ctx.phase in a.not_phases:
+        return f"does not apply to flight phase {ctx.phase}"
+    for name, lo, hi, unit in (
+        ("altitude", a.altitude_min, a.altitude_max, "ft"),
+        ("weight", a.weight_min, a.weight_max, "lbf"),
+    ):
+        if lo is None and hi is None:
+            continue
+        v = getattr(ctx, name)
+        if v is None:
+            raise _Missing(_NEEDS[name])
+        if lo is not None and v < float(lo):
+            return f"applies from {name} {float(lo):g} {unit}; this condition is at {v:g} {unit}"
+        if hi is not None and v >= float(hi):
+            return f"applies below {name} {float(hi):g} {unit}; this condition is at {v:g} {unit}"
+    for name, allowed in (
+        ("controller", a.controller),
+        ("speed_range", a.speed_ranges),
+        ("part23_category", a.part23_category),
+        ("propulsion", a.propulsion),
+    ):
+        if allowed is None:
+            continue
+        v = getattr(ctx, name)
+        if v is None:
+            raise _Missing(_NEEDS[name])
+        if v not in allowed:
+            return f"applies to {name.replace('_', ' ')} {', '.join(allowed)}; this is {v}"
+    if a.engines_min is not None:
+        if ctx.engines is None:
+            raise _Missing(_NEEDS["engines"])
+        if ctx.engines < a.engines_min:
+            return f"applies to airplanes with {a.engines_min} or more engines"
+    if a.requires_mode is not None and a.requires_mode not in ctx.modes:
+        axis = "longitudinal" if a.requires_mode in _LON_MODES else "lateral"
+        if axis not in ctx.axes:
+            raise _Missing(f"the {axis} model (the condition gives no {axis} derivatives)")
+        return f"no {a.requires_mode.replace('_', ' ')} mode at this condition"
+    return None
+
+
+def applicable_records(catalogue: Catalogue, basis: tuple[str, ...]) -> list[tuple[Record, str]]:
+    """(record, grading) of every document in ``basis``, in catalogue order."""
+    out = []
+    for name, doc in catalogue.documents.items():
+        if name in basis:
+            out.extend((r, doc.grading) for r in doc.records if r.kind != "note")
+    return out
+
+
+# ------------------------------------------------------------------- formulas
+
+
+def _namespace(ctx: Context) -> tuple[dict[str, Any], dict[str, str]]:
+    """Names for formulas, and the reasons of the metrics that are missing."""
+    names: dict[str, Any] = {}
+    missing: dict[str, str] = {}
+    groups: dict[str, dict[str, float]] = {}
+    for key, m in ctx.metrics.items():
+        if m.value is not None:
+            v = m.value
+        elif m.reason == "convergent":
+            v = math.inf
+        else:
+            missing[key] = m.reason or "not available"
+            continue
+        if "." in key:
+            head, tail = key.split(".", 1)
+            groups.setdefault(head, {})[tail] = v
+        else:
+            names[key] = v
+    for head, attrs in groups.items():
+        names[head] = SimpleNamespace(**attrs)
+    for var in ("n_L", "altitude", "weight"):
+        val = getattr(ctx, var)
+        if val is None:
+            missing[var] = _NEEDS[var]
+        else:
+            names[var] = val
+    names.update(aircraft_class=ctx.aircraft_class, category=ctx.category, phase=ctx.phase, inf=math.inf)
+    return names, missing
+
+
+def _needed(case: Case, rec: Record) -> set[str]:
+    """Metric and variable names a case depends on (through `let` as well)."""
+    out: set[str] = set()
+    for conds in case.levels.values():
+        for c in conds:
+            out.add(c.metric)
+            for lim in (c.min, c.max):
+                if isinstance(lim, str):
+                    out |= formula_names(lim)
+    lets = set(rec.let)
+    while out & lets:
+        for name in out & lets:
+            out.discard(name)
+            lets.discard(name)
+            out |= formula_names(rec.let[name])
+    return out
+
+
+def _evaluator(names: dict[str, Any], rec: Record) -> EvalWithCompoundTypes:
+    ev = EvalWithCompoundTypes(names=dict(names), functions=dict(FUNCTIONS))
+    for key, expr in rec.let.items():  # in the order written; later ones may use earlier ones
+        ev.names[key] = ev.eval(expr)
+    return ev
+
+
+def _limit(ev: EvalWithCompoundTypes, lim: float | str | None, factor: float) -> float | None:
+    if lim is None:
+        return None
+    value = lim if isinstance(lim, float) else ev.eval(lim)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise InvalidExpression(f"{lim!r} is not a number")
+    return float(value) * factor
+
+
+# ------------------------------------------------------------------ findings
+
+
+def _check(cond: Condition, ev: EvalWithCompoundTypes, value: float) -> dict[str, Any]:
+    factor = unit_factor(cond.unit, cond.metric)
+    lo, hi = _limit(ev, cond.min, factor), _limit(ev, cond.max, factor)
+    ok = (lo is None or value >= lo) and (hi is None or value <= hi)
+    margins = []
+    for lim, sign in ((lo, 1.0), (hi, -1.0)):
+        if lim is None or math.isinf(lim) or math.isinf(value):
+            continue
+        norm = abs(lim) if lim != 0 else (cond.scale or 1.0) * factor
+        margins.append(sign * (value - lim) / norm)
+    out: dict[str, Any] = {"metric": cond.metric, "unit": DECLARED[cond.metric]}
+    if lo is not None:
+        out["min"] = None if math.isinf(lo) else lo
+    if hi is not None:
+        out["max"] = None if math.isinf(hi) else hi
+    formulas = {b: getattr(cond, b) for b in ("min", "max") if isinstance(getattr(cond, b), str)}
+    if formulas:
+        out["formula"] = formulas
+    if cond.label:
+        out["label"] = cond.label
+    out["satisfied"] = ok
+    out["_margin"] = min(margins) if margins else None
+    return out
+
+
+def _value(m: Metric) -> float:
+    return math.inf if m.value is None else m.value
+
+
+def _base(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
+    primary = rec.metrics[0] if rec.metrics else None
+    m = ctx.metrics.get(primary) if primary else None
+    d: dict[str, Any] = {
+        "requirement": rec.id,
+        "title": rec.title,
+        "document": rec.document,
+        "grading": grading,
+        "metric": primary,
+        "value": m.value if m else None,
+        "unit": DECLARED.get(primary) if primary else None,
+        "level": None,
+        "required_level": ctx.required_level if grading == "levels" else None,
+        "status": None,
+        "margin": None,
+        "limits": {},
+        "reason": None,
+        "verified": rec.verified,
+    }
+    if m is not None and m.value is None and m.reason == "convergent":
+        d["value_note"] = "convergent (infinite time to double)"
+    if rec.interpretation:
+        d["interpretation"] = rec.interpretation
+    if ctx.estimated_inputs:
+        d["estimated_inputs"] = list(ctx.estimated_inputs)
+    return d
+
+
+def evaluate_record(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
+    """One finding (a plain dict in the results contract)."""
+    d = _base(rec, grading, ctx)
+    if rec.kind == "qualitative":
+        d["status"] = "not-evaluated"
+        d["reason"] = f"qualitative requirement: {rec.notes or rec.title}"
+        return d
+    try:
+        why = _applies(rec.applies, ctx)
+        if why:
+            return {**d, "status": "not-applicable", "reason": why}
+        case = None
+        reasons = []
+        for c in rec.all_cases():
+            why = _applies(c.applies, ctx)
+            if why is None:
+                case = c
+                break
+            reasons.append(why)
+    except _Missing as exc:
+        return {**d, "status": "not-evaluated", "reason": f"needs {exc}"}
+    if case is None:
+        return {**d, "status": "not-applicable", "reason": "; ".join(dict.fromkeys(reasons)) or "no case applies"}
+    d["case"] = case.applies.describe()
+    if case.source:
+        d["source"] = case.source.model_dump(exclude_none=True)
+    if case.prohibited:
+        return {**d, "level": None, "status": "fail", "reason": case.prohibited, "margin": None}
+    names, missing = _namespace(ctx)
+    need = sorted(n for n in _needed(case, rec) if n in missing)
+    if need:
+        return {**d, "status": "not-evaluated", "reason": "; ".join(f"{n}: {missing[n]}" for n in need)}
+    try:
+        ev = _evaluator(names, rec)
+        results = {
+            level: [_check(c, ev, _value(ctx.metrics[c.metric])) for c in conds] for level, conds in case.levels.items()
+        }
+    except (InvalidExpression, ArithmeticError, TypeError, ValueError) as exc:
+        return {**d, "status": "not-evaluated", "reason": f"the limit formula could not be evaluated: {exc}"}
+    for level, checks in results.items():
+        d["limits"][level] = [{k: v for k, v in c.items() if not k.startswith("_") and k != "satisfied"} for c in checks]
+    if grading == "pass-fail":
+        checks = results["pass"]
+        passed = all(c["satisfied"] for c in checks)
+        d["status"] = "pass" if passed else "fail"
+        d["margin"] = _min_margin(checks)
+        d["conditions"] = [_public(c) for c in checks]
+        return d
+    defined = sorted(int(k) for k in results)
+    achieved = next((lv for lv in defined if all(c["satisfied"] for c in results[str(lv)])), None)
+    if achieved is None and defined[-1] < 3:
+        achieved = defined[-1] + 1  # the paragraph sets no limit at the next Level
+    d["level"] = achieved
+    req = str(ctx.required_level)
+    d["status"] = "pass" if achieved is not None and achieved <= ctx.required_level else "fail"
+    if req in results:
+        d["margin"] = _min_margin(results[req])
+        d["conditions"] = [_public(c) for c in results[req]]
+    return d
+
+
+def _public(c: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in c.items() if not k.startswith("_")}
+
+
+def _min_margin(checks: list[dict[str, Any]]) -> float | None:
+    ms = [c["_margin"] for c in checks if c["_margin"] is not None]
+    return min(ms) if ms else None
+
+
+def evaluate_condition(catalogue: Catalogue, basis: tuple[str, ...], ctx: Context) -> list[dict[str, Any]]:
+    return [evaluate_record(rec, grading, ctx) for rec, grading in applicable_records(catalogue, basis)]

@@ -1,0 +1,326 @@
+"""Flying-qualities metrics of one analysed condition, each with its unit.
+
+A metric is a number the requirement catalogue can constrain (``short_period.zeta``,
+``cap``, ``dutch_roll.phi_beta`` …). Every metric is either a value with a unit or a
+*reason* it could not be computed (which data or which mode is missing); a reason is
+never silently turned into a number.
+
+Definitions (MIL-F-8785C section 6.2 unless said otherwise):
+
+- ``n_alpha`` [1/rad, i.e. g per rad]: "the steady-state normal acceleration change per
+  unit change in angle of attack for an incremental pitch control deflection at constant
+  speed". Computed from the model: with the speed held (the u state removed), the
+  steady state of the alpha and q equations for a step elevator gives
+  ``n/alpha = (V/g) q_ss / alpha_ss`` (equal to (V/g)/T_theta2 of that approximation);
+  the elevator's own lift is included.
+- ``cap`` [1/s^2]: the control anticipation parameter of Figures 1–3,
+  ``omega_sp^2 / (n/alpha)`` with omega_sp the identified short-period frequency.
+- ``*.time_to_double`` [s]: ln 2 / sigma of a divergent mode; infinite (reported as
+  ``null`` with the note "convergent") for a convergent one.
+- ``dutch_roll.phi_beta`` [-]: |phi/beta| of the Dutch-roll eigenvector (body-axis bank
+  angle over sideslip, both in rad).
+- ``dutch_roll.cycles_to_tenth`` [-]: cycles for the oscillation to decay to 1/10
+  amplitude, ln 10 / (2 pi) * sqrt(1 - zeta^2) / zeta (14 CFR 23.181(b)).
+- ``roll_numerator.wphi_wd`` [-]: natural frequency of the complex zeros of phi/delta_a
+  over the Dutch-roll frequency.
+- ``sp_numerator.wsp_ttheta2`` [-]: omega_sp T_theta2, with 1/T_theta2 the faster real zero
+  of theta/delta_e (MIL-STD-1797A's alternative short-term pitch criterion).
+- ``speed_divergence.time_to_double`` [s]: of the most divergent real longitudinal root.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from .analysis import ConditionAnalysis
+from .modes import Mode
+from .transfer import transfer_function
+from .units import G0
+
+__all__ = ["Metric", "METRICS", "PENDING", "DECLARED", "compute_metrics", "metric_unit"]
+
+
+@dataclass(frozen=True)
+class Metric:
+    value: float | None
+    unit: str
+    reason: str | None = None  # why value is None (or a note such as "convergent")
+
+    @property
+    def available(self) -> bool:
+        return self.value is not None or self.reason == "convergent"
+
+    def as_dict(self) -> dict:
+        d: dict = {"value": self.value, "unit": self.unit}
+        if self.reason:
+            d["note" if self.available else "reason"] = self.reason
+        return d
+
+
+_INF_NOTE = "convergent"
+
+
+class _Missing(Exception):
+    pass
+
+
+def _mode(ca: ConditionAnalysis, name: str) -> Mode:
+    axis = "longitudinal" if name in ("short_period", "phugoid") else "lateral"
+    if axis not in ca.modes:
+        raise _Missing(ca.not_evaluated.get(axis, f"no {axis} model"))
+    ms = ca.modes[axis]
+    m = ms.modes.get(name)
+    if m is None:
+        why = "; ".join(ms.notes) or f"no {name.replace('_', ' ')} was identified"
+        raise _Missing(f"no {name.replace('_', ' ')} mode ({why})")
+    return m
+
+
+def _oscillatory(ca: ConditionAnalysis, name: str) -> Mode:
+    m = _mode(ca, name)
+    if m.form != "oscillatory":
+        raise _Missing(f"the {name.replace('_', ' ')} is not oscillatory ({m.form.replace('_', ' ')})")
+    return m
+
+
+def _wn(name: str) -> Callable[[ConditionAnalysis], float]:
+    def f(ca: ConditionAnalysis) -> float:
+        m = _mode(ca, name)
+        if m.wn is None:
+            raise _Missing(f"the {name.replace('_', ' ')} has no natural frequency (one real root is unstable)")
+        return m.wn
+
+    return f
+
+
+def _zeta(name: str) -> Callable[[ConditionAnalysis], float]:
+    def f(ca: ConditionAnalysis) -> float:
+        m = _mode(ca, name)
+        if m.zeta is None:
+            raise _Missing(f"the {name.replace('_', ' ')} has no damping ratio (one real root is unstable)")
+        return m.zeta
+
+    return f
+
+
+def _t2(name: str) -> Callable[[ConditionAnalysis], float]:
+    def f(ca: ConditionAnalysis) -> float:
+        t = _mode(ca, name).time_to_double
+        return math.inf if t is None else t
+
+    return f
+
+
+def n_alpha(ca: ConditionAnalysis) -> float:
+    if "longitudinal" not in ca.models:
+        raise _Missing(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
+    m = ca.models["longitudinal"]
+    A, B = m.A[1:3, 1:3], m.B[1:3, 0]
+    if np.linalg.matrix_rank(A) < 2 or not np.any(B):
+        raise _Missing("the constant-speed short-period equations have no steady state (or no elevator)")
+    alpha, q = -np.linalg.solve(A, B)
+    if alpha == 0:
+        raise _Missing("a step elevator changes no angle of attack at constant speed")
+    return m.V / G0 * q / alpha
+
+
+def cap(ca: ConditionAnalysis) -> float:
+    sp = _oscillatory(ca, "short_period")
+    na = n_alpha(ca)
+    if na <= 0:
+        raise _Missing(f"n/alpha is not positive ({na:.4g} per rad)")
+    assert sp.wn is not None
+    return sp.wn**2 / na
+
+
+def dr_zeta_wn(ca: ConditionAnalysis) -> float:
+    m = _oscillatory(ca, "dutch_roll")
+    assert m.wn is not None and m.zeta is not None
+    return m.zeta * m.wn
+
+
+def phi_beta(ca: ConditionAnalysis) -> float:
+    m = _oscillatory(ca, "dutch_roll")
+    v = m.eigenvector
+    assert v is not None
+    states = ca.models["lateral"].states
+    beta, phi = v[states.index("beta")], v[states.index("phi")]
+    if beta == 0:
+        raise _Missing("the Dutch-roll eigenvector has no sideslip")
+    return abs(phi / beta)
+
+
+def cycles_to_tenth(ca: ConditionAnalysis) -> float:
+    m = _oscillatory(ca, "dutch_roll")
+    z = m.zeta
+    assert z is not None
+    if z <= 0:
+        return math.inf
+    return math.log(10) / (2 * math.pi) * math.sqrt(1 - z * z) / z
+
+
+def roll_tau(ca: ConditionAnalysis) -> float:
+    m = _mode(ca, "roll")
+    if not m.stable:
+        raise _Missing("the roll mode is divergent")
+    assert m.tau is not None
+    return m.tau
+
+
+def rs_zeta_wn(ca: ConditionAnalysis) -> float:
+    m = _oscillatory(ca, "roll_spiral")
+    assert m.wn is not None and m.zeta is not None
+    return m.zeta * m.wn
+
+
+def speed_divergence_t2(ca: ConditionAnalysis) -> float:
+    """Time to double of the most divergent real longitudinal root (inf if none)."""
+    if "longitudinal" not in ca.modes:
+        raise _Missing(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
+    reals = [e.real for m in ca.modes["longitudinal"].modes.values() for e in m.eigenvalues if e.imag == 0 and e.real > 0]
+    return math.log(2) / max(reals) if reals else math.inf
+
+
+def wsp_ttheta2(ca: ConditionAnalysis) -> float:
+    """omega_sp * T_theta2, with 1/T_theta2 the faster real zero of theta/delta_e."""
+    sp = _oscillatory(ca, "short_period")
+    tf = transfer_function(ca.models["longitudinal"], "elevator", "theta")
+    zeros = sorted(-z.real for z in tf.zeros if abs(z.imag) <= 1e-9 * max(1.0, abs(z)) and z.real < 0)
+    if not zeros:
+        raise _Missing("theta/delta_e has no stable real zero (1/T_theta2)")
+    assert sp.wn is not None
+    return sp.wn / zeros[-1]
+
+
+def wphi_wd(ca: ConditionAnalysis) -> float:
+    dr = _oscillatory(ca, "dutch_roll")
+    tf = transfer_function(ca.models["lateral"], "aileron", "phi")
+    zeros = [z for z in tf.zeros if z.imag > 1e-9 * max(1.0, abs(z))]
+    if len(zeros) != 1:
+        raise _Missing("phi/delta_a has no complex pair of zeros")
+    assert dr.wn is not None
+    return abs(zeros[0]) / dr.wn
+
+
+# name: (function, unit)
+METRICS: dict[str, tuple[Callable[[ConditionAnalysis], float], str]] = {
+    "short_period.wn": (_wn("short_period"), "rad/s"),
+    "short_period.zeta": (_zeta("short_period"), "dimensionless"),
+    "n_alpha": (n_alpha, "1/rad"),
+    "cap": (cap, "1/s^2"),
+    "phugoid.wn": (_wn("phugoid"), "rad/s"),
+    "phugoid.zeta": (_zeta("phugoid"), "dimensionless"),
+    "phugoid.time_to_double": (_t2("phugoid"), "s"),
+    "dutch_roll.wn": (_wn("dutch_roll"), "rad/s"),
+    "dutch_roll.zeta": (_zeta("dutch_roll"), "dimensionless"),
+    "dutch_roll.zeta_wn": (dr_zeta_wn, "rad/s"),
+    "dutch_roll.phi_beta": (phi_beta, "dimensionless"),
+    "dutch_roll.cycles_to_tenth": (cycles_to_tenth, "dimensionless"),
+    "roll.tau": (roll_tau, "s"),
+    "spiral.time_to_double": (_t2("spiral"), "s"),
+    "roll_spiral.zeta_wn": (rs_zeta_wn, "rad/s"),
+    "roll_numerator.wphi_wd": (wphi_wd, "dimensionless"),
+    "speed_divergence.time_to_double": (speed_divergence_t2, "s"),
+    "sp_numerator.wsp_ttheta2": (wsp_ttheta2, "dimensionless"),
+}
+
+_ROLL = "a roll-performance simulation (controls.aileron.max and speeds), not yet computed by this version"
+_FORCES = "control-force data (controls: feel system or hinge moments and gearing), not yet computed by this version"
+_ENGINE = "engine-out data (engines, engine_out, controls and speeds), not yet computed by this version"
+_NONLIN = "data beyond a linear bare-airframe model, not computed by this version"
+
+#: metrics the catalogue may name that this version does not compute: (unit, what is needed)
+PENDING: dict[str, tuple[str, str]] = {
+    **{f"roll_performance.time_to_bank_{a}": ("s", _ROLL) for a in (25, 30, 45, 50, 60, 90, 180, 360)},
+    **{
+        f"roll_performance_loaded.time_to_bank_{a}": ("s", _ROLL + " (rolls started at load factor)")
+        for a in (30, 50, 90, 180)
+    },
+    "roll_performance.time_reverse_30": ("s", _ROLL + " (30 deg bank to 30 deg the other way)"),
+    "roll_performance.time_reverse_20": ("s", _ROLL + " (20 deg bank to 20 deg the other way)"),
+    "roll_rate_oscillation.ratio": ("percent", _ROLL),
+    "sideslip_excursion.adverse": ("deg", _ROLL),
+    "sideslip_excursion.proverse": ("deg", _ROLL),
+    "roll_force": ("lbf", _FORCES),
+    "roll_force_min": ("lbf", _FORCES),
+    "roll_sensitivity": ("deg/lbf", _FORCES + " (bank angle in 1 s per lb)"),
+    "wheel_throw": ("deg", _FORCES),
+    "stick_force_per_g": ("lbf/g", _FORCES),
+    "stick_force_at_limit": ("lbf", _FORCES + " (force to reach the limit load factor)"),
+    "pitch_force_per_deflection": ("lbf/in", _FORCES),
+    "pitch_force_per_degree": ("lbf/deg", _FORCES + " (side-stick force per degree)"),
+    "roll_force.dihedral": ("lbf", _FORCES),
+    "roll_force.crosswind": ("lbf", _FORCES),
+    "pio_inverse_amplitude": ("lbf/g", _FORCES + " (minimum of |Fs/nz| above 1 rad/s)"),
+    "speed_stability.force_gradient": ("lbf/kt", _FORCES + " (stick force against speed)"),
+    "speed_stability.unstable_gradient": ("lbf", _FORCES + " (unstable gradient, lb per 0.01 M)"),
+    "speed_stability.unstable_force_change": ("lbf", _FORCES),
+    "flight_path.dgamma_dV": ("deg/kt", "a thrust model at Vo_min, not yet computed by this version"),
+    "flight_path.slope_change_5kt": ("deg/kt", "a thrust model at Vo_min, not yet computed by this version"),
+    "pedal_force.roll_coordination": ("lbf", _FORCES),
+    "pedal_force.turn": ("lbf", _FORCES),
+    "roll_force.turn_free": ("lbf", _FORCES),
+    "pedal_force.speed_change": ("lbf", _FORCES),
+    "pedal_force.asymmetric_loading": ("lbf", _FORCES),
+    "pedal_force.wave_off": ("lbf", _FORCES),
+    "pedal_force.crosswind": ("lbf", _FORCES),
+    "pedal_force.dive": ("lbf", _FORCES),
+    "roll_force.dive": ("lbf", _FORCES),
+    "roll_control.dihedral_fraction": ("dimensionless", _FORCES),
+    "roll_control.crosswind_fraction": ("dimensionless", _FORCES),
+    "crosswind.sideslip_capability": ("deg", _FORCES),
+    "crosswind.capability": ("kt", _FORCES),
+    "breakout.pitch": ("lbf", _FORCES),
+    "breakout.roll": ("lbf", _FORCES),
+    "breakout.yaw": ("lbf", _FORCES),
+    "surface_lag": ("deg", _NONLIN + " (control-surface actuator data)"),
+    "equivalent_time_delay": ("s", _NONLIN + " (an equivalent-system match of the augmented response)"),
+    "pitch_bandwidth": ("rad/s", _NONLIN + " (pitch-attitude frequency response of the augmented airplane)"),
+    "residual_oscillation.nz": ("dimensionless", _NONLIN + " (limit cycles, g at the pilot)"),
+    "control_force.pitch": ("lbf", _FORCES + " (short-term, temporary application)"),
+    "control_force.roll": ("lbf", _FORCES + " (short-term, temporary application)"),
+    "control_force.yaw": ("lbf", _FORCES + " (short-term, temporary application)"),
+    "control_force.pitch_prolonged": ("lbf", _FORCES + " (long-term, prolonged application)"),
+    "control_force.roll_prolonged": ("lbf", _FORCES + " (long-term, prolonged application)"),
+    "control_force.yaw_prolonged": ("lbf", _FORCES + " (long-term, prolonged application)"),
+    "speed_stability.free_return": ("dimensionless", _FORCES + " (free-return speed band as a fraction of trim speed)"),
+    "engine_out.vmc_ratio": ("dimensionless", _ENGINE + " (Vmc over the reference stall speed)"),
+    "engine_out.pedal_force": ("lbf", _ENGINE),
+    "engine_out.bank": ("deg", _ENGINE),
+    "engine_out.roll_control_fraction": ("dimensionless", _ENGINE),
+    "engine_out.runway_deviation": ("ft", _ENGINE),
+    "engine_out.bank_after_failure": ("deg", _ENGINE),
+    "engine_out.time_to_bank_20": ("s", _ENGINE),
+    "engine_out.heading_change": ("deg", _ENGINE),
+}
+
+#: every metric name the catalogue may use, with its unit
+DECLARED: dict[str, str] = {**{k: u for k, (_f, u) in METRICS.items()}, **{k: u for k, (u, _n) in PENDING.items()}}
+
+
+def metric_unit(name: str) -> str:
+    return DECLARED[name]
+
+
+def compute_metrics(ca: ConditionAnalysis) -> dict[str, Metric]:
+    out: dict[str, Metric] = {}
+    for name, (fn, unit) in METRICS.items():
+        try:
+            with np.errstate(all="ignore"):
+                value = fn(ca)
+        except _Missing as exc:
+            out[name] = Metric(None, unit, str(exc))
+            continue
+        if math.isinf(value):
+            out[name] = Metric(None, unit, _INF_NOTE)
+        elif not math.isfinite(value):
+            out[name] = Metric(None, unit, "not finite")
+        else:
+            out[name] = Metric(float(value), unit)
+    for name, (unit, needs) in PENDING.items():
+        out[name] = Metric(None, unit, f"needs {needs}")
+    return out
