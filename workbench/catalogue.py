@@ -49,7 +49,15 @@ __all__ = [
 class CatalogueError(InputError):
     """A requirement file is malformed: names the file, the record and the key."""
 
-    def __init__(self, message: str, *, file: str | None = None, record: str | None = None, key: str | None = None, line: int | None = None) -> None:
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: str | None = None,
+        record: str | None = None,
+        key: str | None = None,
+        line: int | None = None,
+    ) -> None:
         self.record = record
         super().__init__(message, file=file, key=key, line=line)
 
@@ -350,7 +358,9 @@ def _validate_record(rec: Record, metric_names: set[str]) -> None:
     for name in rec.metrics:
         if name not in metric_names:
             near = difflib.get_close_matches(name, sorted(metric_names), n=1)
-            raise _RecordError(rec.id, "metrics", f"unknown metric {name!r}" + (f" (did you mean {near[0]!r}?)" if near else ""))
+            raise _RecordError(
+                rec.id, "metrics", f"unknown metric {name!r}" + (f" (did you mean {near[0]!r}?)" if near else "")
+            )
     for key, expr in rec.let.items():
         if key in metric_names or key in VARIABLES or key in namespaces:
             raise _RecordError(rec.id, f"let.{key}", "shadows a metric or variable")
@@ -360,15 +370,23 @@ def _validate_record(rec: Record, metric_names: set[str]) -> None:
             raise _RecordError(rec.id, f"let.{key}", str(exc)) from None
     for i, case in enumerate(rec.all_cases()):
         if case.applies.requires_mode and case.applies.requires_mode not in namespaces:
-            raise _RecordError(rec.id, f"cases[{i}].applies.requires_mode", f"unknown mode {case.applies.requires_mode!r}")
+            raise _RecordError(
+                rec.id, f"cases[{i}].applies.requires_mode", f"unknown mode {case.applies.requires_mode!r}"
+            )
         for level, conds in case.levels.items():
             for j, cond in enumerate(conds):
                 where = (f"cases[{i}]." if rec.cases is not None else "") + f"levels.{level}[{j}]"
                 if cond.metric not in metric_names:
                     near = difflib.get_close_matches(cond.metric, sorted(metric_names), n=1)
-                    raise _RecordError(rec.id, f"{where}.metric", f"unknown metric {cond.metric!r}" + (f" (did you mean {near[0]!r}?)" if near else ""))
+                    raise _RecordError(
+                        rec.id,
+                        f"{where}.metric",
+                        f"unknown metric {cond.metric!r}" + (f" (did you mean {near[0]!r}?)" if near else ""),
+                    )
                 if cond.metric not in rec.metrics:
-                    raise _RecordError(rec.id, f"{where}.metric", f"{cond.metric!r} is not listed in the record's metrics")
+                    raise _RecordError(
+                        rec.id, f"{where}.metric", f"{cond.metric!r} is not listed in the record's metrics"
+                    )
                 for bound in ("min", "max"):
                     lim = getattr(cond, bound)
                     if isinstance(lim, str):
@@ -412,7 +430,9 @@ def load_document(path: Path) -> tuple[Document, str]:
         raw = yaml.safe_load(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark
-        raise CatalogueError(f"YAML syntax error: {exc.problem}", file=str(path), line=mark.line + 1 if mark else None) from None
+        raise CatalogueError(
+            f"YAML syntax error: {exc.problem}", file=str(path), line=mark.line + 1 if mark else None
+        ) from None
     if not isinstance(raw, dict):
         raise CatalogueError("expected a mapping at the top level", file=str(path))
     try:
@@ -438,7 +458,9 @@ def load_document(path: Path) -> tuple[Document, str]:
             raise CatalogueError(f"duplicate record id {rec.id!r}", file=str(path), record=rec.id, key="id")
         seen.add(rec.id)
         if not rec.id.startswith(doc.document + " "):
-            raise CatalogueError(f"record id must start with the document name {doc.document!r}", file=str(path), record=rec.id, key="id")
+            raise CatalogueError(
+                f"record id must start with the document name {doc.document!r}", file=str(path), record=rec.id, key="id"
+            )
         try:
             _validate_record(rec, metric_names)
         except _RecordError as exc:
@@ -477,4 +499,6 @@ def _resolve_twins(documents: dict[str, Document], paths: dict[str, str]) -> Non
     for name, d in documents.items():
         for r in d.records:
             if r.twin is not None and r.twin not in ids:
-                raise CatalogueError(f"twin {r.twin!r} is not in the catalogue", file=paths[name], record=r.id, key="twin")
+                raise CatalogueError(
+                    f"twin {r.twin!r} is not in the catalogue", file=paths[name], record=r.id, key="twin"
+                )

@@ -20,6 +20,7 @@ from rich.table import Table
 from . import __version__
 from .aircraft import InputWarning
 from .analysis import ConditionAnalysis, analyse, analyse_condition
+from .catalogue import Record, load_catalogue
 from .database import embedded_ids, embedded_path, resolve_aircraft
 from .errors import InputError, WorkbenchError
 from .linear_model import LAT_OUTPUTS, LON_OUTPUTS
@@ -153,18 +154,115 @@ def modes_cmd(aircraft: tuple[str, ...], all_: bool) -> None:
 # ------------------------------------------------------------------------ check
 
 
+_catalogue_option = click.option(
+    "--catalogue",
+    "catalogue_dir",
+    type=click.Path(file_okay=False, exists=True),
+    help="Requirement folder to use instead of the shipped requirements/.",
+)
+
+
+def _catalogue(folder: str | None):
+    from pathlib import Path
+
+    return load_catalogue(Path(folder) if folder else None)
+
+
 @cli.command("check")
 @click.argument("aircraft")
 @click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the results document here.")
-def check_cmd(aircraft: str, json_out: str | None) -> None:
+@_catalogue_option
+def check_cmd(aircraft: str, json_out: str | None, catalogue_dir: str | None) -> None:
     """Evaluate AIRCRAFT (an embedded id or a file) and write the results JSON."""
     ac = resolve_aircraft(aircraft)
-    doc = results_document(ac)
+    doc = results_document(ac, catalogue=_catalogue(catalogue_dir))
     if json_out:
         write_json(doc, json_out)
-        click.echo(f"wrote {json_out}: {len(doc['conditions'])} conditions")
+        counts: dict[str, int] = {}
+        for c in doc["conditions"]:
+            for f in c["findings"]:
+                counts[f["status"]] = counts.get(f["status"], 0) + 1
+        summary = ", ".join(
+            f"{counts[s]} {s}" for s in ("pass", "fail", "not-evaluated", "not-applicable") if s in counts
+        )
+        click.echo(f"wrote {json_out}: {len(doc['conditions'])} conditions; findings: {summary or 'none'}")
     else:
         click.echo(dumps(doc), nl=False)
+
+
+# ----------------------------------------------------------------- catalogue
+
+
+@cli.command("requirements")
+@click.option("--document", "-d", help="Only this document (e.g. MIL-F-8785C, '14 CFR 25').")
+@_catalogue_option
+def requirements_cmd(document: str | None, catalogue_dir: str | None) -> None:
+    """List the requirement records of the catalogue."""
+    cat = _catalogue(catalogue_dir)
+    if document and document not in cat.documents:
+        raise WorkbenchError(f"no document {document!r}; the catalogue has {', '.join(cat.documents)}")
+    table = Table("id", "title", "kind", "metrics", "verified", box=None, pad_edge=False)
+    for rec in cat.records(document):
+        table.add_row(rec.id, rec.title, rec.kind, ", ".join(rec.metrics), "yes" if rec.verified else "NO")
+    _console().print(table)
+
+
+def _limit_text(cond: Any) -> str:
+    unit = f" {cond.unit}" if cond.unit else ""
+    parts = []
+    if cond.min is not None:
+        parts.append(f">= {cond.min:g}{unit}" if isinstance(cond.min, float) else f">= {cond.min}{unit}")
+    if cond.max is not None:
+        parts.append(f"<= {cond.max:g}{unit}" if isinstance(cond.max, float) else f"<= {cond.max}{unit}")
+    label = f"  ({cond.label})" if cond.label else ""
+    return f"{cond.metric} " + " and ".join(parts) + label
+
+
+def explain_text(rec: Record, grading: str) -> str:
+    src = rec.source.model_dump(exclude_none=True)
+    lines = [
+        rec.id,
+        f"  {rec.title}",
+        f"  kind: {rec.kind}; grading: {grading}; verified: "
+        + ("yes" if rec.verified else "NO (not verified against the source)"),
+        "  source: " + ", ".join(f"{k} {v}" for k, v in src.items()),
+    ]
+    if rec.verification:
+        lines.append(f"  verification: {rec.verification}")
+    if rec.metrics:
+        lines.append("  metrics: " + ", ".join(rec.metrics))
+    if rec.applies.describe() != "all":
+        lines.append(f"  applies: {rec.applies.describe()}")
+    for key, expr in rec.let.items():
+        lines.append(f"  let {key} = {expr}")
+    for case in rec.all_cases():
+        lines.append(f"  case: {case.applies.describe()}")
+        if case.prohibited:
+            lines.append(f"    not permitted: {case.prohibited}")
+        for level, conds in case.levels.items():
+            name = "pass" if level == "pass" else f"Level {level}"
+            lines.append(f"    {name}: " + "; ".join(_limit_text(c) for c in conds))
+        if case.note:
+            lines.append(f"    note: {case.note}")
+    for label, text in (
+        ("interpretation", rec.interpretation),
+        ("twin", rec.twin),
+        ("differences", rec.differences),
+        ("notes", rec.notes),
+    ):
+        if text:
+            lines.append(f"  {label}: {text}")
+    return "\n".join(lines)
+
+
+@cli.command("explain")
+@click.argument("requirement")
+@_catalogue_option
+def explain_cmd(requirement: str, catalogue_dir: str | None) -> None:
+    """Print a requirement record: limits per Level, source and verification status."""
+    cat = _catalogue(catalogue_dir)
+    rec = cat.record(requirement)
+    click.echo(explain_text(rec, cat.grading(rec)))
 
 
 # --------------------------------------------------------------------------- tf

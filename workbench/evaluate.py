@@ -52,7 +52,7 @@ class Context:
     missing_notes: dict[str, str] = field(default_factory=dict)  # data name -> how to provide it
 
 
-class _Missing(Exception):
+class _MissingError(Exception):
     pass
 
 
@@ -75,7 +75,7 @@ def _class_match(token: str, klass: str) -> bool:
 
 
 def _applies(a: Applies, ctx: Context) -> str | None:
-    """None when ``a`` admits the condition, else why not; raises _Missing for unknown data."""
+    """None when ``a`` admits the condition, else why not; raises _MissingError for unknown data."""
     if a.classes is not None and not any(_class_match(t, ctx.aircraft_class) for t in a.classes):
         return f"applies to Classes {', '.join(a.classes)}; this airplane is Class {ctx.aircraft_class}"
     if a.categories is not None and ctx.category not in a.categories:
@@ -92,7 +92,7 @@ def _applies(a: Applies, ctx: Context) -> str | None:
             continue
         v = getattr(ctx, name)
         if v is None:
-            raise _Missing(_NEEDS[name])
+            raise _MissingError(_NEEDS[name])
         if lo is not None and v < float(lo):
             return f"applies from {name} {float(lo):g} {unit}; this condition is at {v:g} {unit}"
         if hi is not None and v >= float(hi):
@@ -107,25 +107,25 @@ def _applies(a: Applies, ctx: Context) -> str | None:
             continue
         v = getattr(ctx, name)
         if v is None:
-            raise _Missing(_NEEDS[name])
+            raise _MissingError(_NEEDS[name])
         if v not in allowed:
             return f"applies to {name.replace('_', ' ')} {', '.join(allowed)}; this is {v}"
     if a.engines_min is not None:
         if ctx.engines is None:
-            raise _Missing(_NEEDS["engines"])
+            raise _MissingError(_NEEDS["engines"])
         if ctx.engines < a.engines_min:
             return f"applies to airplanes with {a.engines_min} or more engines"
     if a.requires_mode is not None and a.requires_mode not in ctx.modes:
         axis = "longitudinal" if a.requires_mode in _LON_MODES else "lateral"
         if axis not in ctx.axes:
-            raise _Missing(f"the {axis} model (the condition gives no {axis} derivatives)")
+            raise _MissingError(f"the {axis} model (the condition gives no {axis} derivatives)")
         return f"no {a.requires_mode.replace('_', ' ')} mode at this condition"
     return None
 
 
 def applicable_records(catalogue: Catalogue, basis: tuple[str, ...]) -> list[tuple[Record, str]]:
     """(record, grading) of every document in ``basis``, in catalogue order."""
-    out = []
+    out: list[tuple[Record, str]] = []
     for name, doc in catalogue.documents.items():
         if name in basis:
             out.extend((r, doc.grading) for r in doc.records if r.kind != "note")
@@ -278,7 +278,7 @@ def evaluate_record(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
                 case = c
                 break
             reasons.append(why)
-    except _Missing as exc:
+    except _MissingError as exc:
         return {**d, "status": "not-evaluated", "reason": f"needs {exc}"}
     if case is None:
         return {**d, "status": "not-applicable", "reason": "; ".join(dict.fromkeys(reasons)) or "no case applies"}
@@ -299,7 +299,9 @@ def evaluate_record(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
     except (InvalidExpression, ArithmeticError, TypeError, ValueError) as exc:
         return {**d, "status": "not-evaluated", "reason": f"the limit formula could not be evaluated: {exc}"}
     for level, checks in results.items():
-        d["limits"][level] = [{k: v for k, v in c.items() if not k.startswith("_") and k != "satisfied"} for c in checks]
+        d["limits"][level] = [
+            {k: v for k, v in c.items() if not k.startswith("_") and k != "satisfied"} for c in checks
+        ]
     if grading == "pass-fail":
         checks = results["pass"]
         passed = all(c["satisfied"] for c in checks)

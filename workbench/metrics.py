@@ -64,26 +64,26 @@ class Metric:
 _INF_NOTE = "convergent"
 
 
-class _Missing(Exception):
+class _MissingError(Exception):
     pass
 
 
 def _mode(ca: ConditionAnalysis, name: str) -> Mode:
     axis = "longitudinal" if name in ("short_period", "phugoid") else "lateral"
     if axis not in ca.modes:
-        raise _Missing(ca.not_evaluated.get(axis, f"no {axis} model"))
+        raise _MissingError(ca.not_evaluated.get(axis, f"no {axis} model"))
     ms = ca.modes[axis]
     m = ms.modes.get(name)
     if m is None:
         why = "; ".join(ms.notes) or f"no {name.replace('_', ' ')} was identified"
-        raise _Missing(f"no {name.replace('_', ' ')} mode ({why})")
+        raise _MissingError(f"no {name.replace('_', ' ')} mode ({why})")
     return m
 
 
 def _oscillatory(ca: ConditionAnalysis, name: str) -> Mode:
     m = _mode(ca, name)
     if m.form != "oscillatory":
-        raise _Missing(f"the {name.replace('_', ' ')} is not oscillatory ({m.form.replace('_', ' ')})")
+        raise _MissingError(f"the {name.replace('_', ' ')} is not oscillatory ({m.form.replace('_', ' ')})")
     return m
 
 
@@ -91,7 +91,7 @@ def _wn(name: str) -> Callable[[ConditionAnalysis], float]:
     def f(ca: ConditionAnalysis) -> float:
         m = _mode(ca, name)
         if m.wn is None:
-            raise _Missing(f"the {name.replace('_', ' ')} has no natural frequency (one real root is unstable)")
+            raise _MissingError(f"the {name.replace('_', ' ')} has no natural frequency (one real root is unstable)")
         return m.wn
 
     return f
@@ -101,7 +101,7 @@ def _zeta(name: str) -> Callable[[ConditionAnalysis], float]:
     def f(ca: ConditionAnalysis) -> float:
         m = _mode(ca, name)
         if m.zeta is None:
-            raise _Missing(f"the {name.replace('_', ' ')} has no damping ratio (one real root is unstable)")
+            raise _MissingError(f"the {name.replace('_', ' ')} has no damping ratio (one real root is unstable)")
         return m.zeta
 
     return f
@@ -117,14 +117,14 @@ def _t2(name: str) -> Callable[[ConditionAnalysis], float]:
 
 def n_alpha(ca: ConditionAnalysis) -> float:
     if "longitudinal" not in ca.models:
-        raise _Missing(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
+        raise _MissingError(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
     m = ca.models["longitudinal"]
     A, B = m.A[1:3, 1:3], m.B[1:3, 0]
     if np.linalg.matrix_rank(A) < 2 or not np.any(B):
-        raise _Missing("the constant-speed short-period equations have no steady state (or no elevator)")
+        raise _MissingError("the constant-speed short-period equations have no steady state (or no elevator)")
     alpha, q = -np.linalg.solve(A, B)
     if alpha == 0:
-        raise _Missing("a step elevator changes no angle of attack at constant speed")
+        raise _MissingError("a step elevator changes no angle of attack at constant speed")
     return m.V / G0 * q / alpha
 
 
@@ -132,7 +132,7 @@ def cap(ca: ConditionAnalysis) -> float:
     sp = _oscillatory(ca, "short_period")
     na = n_alpha(ca)
     if na <= 0:
-        raise _Missing(f"n/alpha is not positive ({na:.4g} per rad)")
+        raise _MissingError(f"n/alpha is not positive ({na:.4g} per rad)")
     assert sp.wn is not None
     return sp.wn**2 / na
 
@@ -150,7 +150,7 @@ def phi_beta(ca: ConditionAnalysis) -> float:
     states = ca.models["lateral"].states
     beta, phi = v[states.index("beta")], v[states.index("phi")]
     if beta == 0:
-        raise _Missing("the Dutch-roll eigenvector has no sideslip")
+        raise _MissingError("the Dutch-roll eigenvector has no sideslip")
     return abs(phi / beta)
 
 
@@ -166,7 +166,7 @@ def cycles_to_tenth(ca: ConditionAnalysis) -> float:
 def roll_tau(ca: ConditionAnalysis) -> float:
     m = _mode(ca, "roll")
     if not m.stable:
-        raise _Missing("the roll mode is divergent")
+        raise _MissingError("the roll mode is divergent")
     assert m.tau is not None
     return m.tau
 
@@ -180,8 +180,10 @@ def rs_zeta_wn(ca: ConditionAnalysis) -> float:
 def speed_divergence_t2(ca: ConditionAnalysis) -> float:
     """Time to double of the most divergent real longitudinal root (inf if none)."""
     if "longitudinal" not in ca.modes:
-        raise _Missing(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
-    reals = [e.real for m in ca.modes["longitudinal"].modes.values() for e in m.eigenvalues if e.imag == 0 and e.real > 0]
+        raise _MissingError(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
+    reals = [
+        e.real for m in ca.modes["longitudinal"].modes.values() for e in m.eigenvalues if e.imag == 0 and e.real > 0
+    ]
     return math.log(2) / max(reals) if reals else math.inf
 
 
@@ -191,7 +193,7 @@ def wsp_ttheta2(ca: ConditionAnalysis) -> float:
     tf = transfer_function(ca.models["longitudinal"], "elevator", "theta")
     zeros = sorted(-z.real for z in tf.zeros if abs(z.imag) <= 1e-9 * max(1.0, abs(z)) and z.real < 0)
     if not zeros:
-        raise _Missing("theta/delta_e has no stable real zero (1/T_theta2)")
+        raise _MissingError("theta/delta_e has no stable real zero (1/T_theta2)")
     assert sp.wn is not None
     return sp.wn / zeros[-1]
 
@@ -201,7 +203,7 @@ def wphi_wd(ca: ConditionAnalysis) -> float:
     tf = transfer_function(ca.models["lateral"], "aileron", "phi")
     zeros = [z for z in tf.zeros if z.imag > 1e-9 * max(1.0, abs(z))]
     if len(zeros) != 1:
-        raise _Missing("phi/delta_a has no complex pair of zeros")
+        raise _MissingError("phi/delta_a has no complex pair of zeros")
     assert dr.wn is not None
     return abs(zeros[0]) / dr.wn
 
@@ -312,7 +314,7 @@ def compute_metrics(ca: ConditionAnalysis) -> dict[str, Metric]:
         try:
             with np.errstate(all="ignore"):
                 value = fn(ca)
-        except _Missing as exc:
+        except _MissingError as exc:
             out[name] = Metric(None, unit, str(exc))
             continue
         if math.isinf(value):
