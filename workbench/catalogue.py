@@ -230,6 +230,14 @@ def _quantity(raw: Any, unit: str) -> float:
 Levels = dict[str, list[Condition]]
 
 
+def _check_level_keys(levels: Levels) -> None:
+    for key in levels:
+        if key not in ("1", "2", "3", "pass"):
+            raise ValueError(f"level key {key!r}: use 1, 2, 3 (Levels) or pass (pass/fail rules)")
+    if "pass" in levels and len(levels) > 1:
+        raise ValueError("a pass/fail case has only the `pass` key")
+
+
 class Case(_Strict):
     applies: Applies = Applies()
     levels: Levels = Field(default_factory=dict)
@@ -246,11 +254,7 @@ class Case(_Strict):
 
     @model_validator(mode="after")
     def _shape(self) -> Case:
-        for key in self.levels:
-            if key not in ("1", "2", "3", "pass"):
-                raise ValueError(f"level key {key!r}: use 1, 2, 3 (Levels) or pass (pass/fail rules)")
-        if "pass" in self.levels and len(self.levels) > 1:
-            raise ValueError("a pass/fail case has only the `pass` key")
+        _check_level_keys(self.levels)
         if not self.levels and not self.prohibited:
             raise ValueError("a case needs `levels` or `prohibited`")
         return self
@@ -283,6 +287,8 @@ class Record(_Strict):
 
     @model_validator(mode="after")
     def _shape(self) -> Record:
+        if self.levels is not None:
+            _check_level_keys(self.levels)
         if self.kind == "check":
             if (self.cases is None) == (self.levels is None):
                 raise ValueError("a check record needs exactly one of `levels` and `cases`")
@@ -461,6 +467,12 @@ def load_document(path: Path) -> tuple[Document, str]:
             raise CatalogueError(
                 f"record id must start with the document name {doc.document!r}", file=str(path), record=rec.id, key="id"
             )
+        for case in rec.all_cases():
+            keys = set(case.levels)
+            if keys and (keys == {"pass"}) != (doc.grading == "pass-fail"):
+                want = "the single key `pass`" if doc.grading == "pass-fail" else "Levels 1, 2, 3"
+                msg = f"a {doc.grading} document's limits use {want}"
+                raise CatalogueError(msg, file=str(path), record=rec.id, key="levels")
         try:
             _validate_record(rec, metric_names)
         except _RecordError as exc:
