@@ -1,0 +1,96 @@
+"""Metrics against closed forms written out independently here."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from conftest import DB
+from scipy.linalg import null_space
+
+from workbench.aircraft import load_aircraft
+from workbench.analysis import analyse_condition
+from workbench.metrics import compute_metrics
+
+G = 9.80665 / 0.3048
+AC = load_aircraft(DB / "nt-33a.yaml")
+
+
+def _metrics(cid: str, **aero):
+    fc = AC.condition(cid)
+    if aero:
+        fc = dataclasses.replace(fc, aero={**fc.aero, **aero})
+    ca = analyse_condition(AC, fc)
+    return ca, compute_metrics(ca)
+
+
+def test_n_alpha_closed_form_constant_speed():
+    """MIL-F-8785C 6.2: steady normal acceleration per alpha for a pitch-control step at constant
+    speed. With u = 0 and alpha_dot = q_dot = 0 in the stability-axis equations:
+        q/alpha = -(Z_a - Z_de M_a/M_de) / (U + Z_q - Z_de M_q/M_de),  n/alpha = (U/g) q/alpha."""
+    fc = AC.condition("FC1-ND")
+    d = fc.aero
+    m, U, qS, c, Iyy = fc.mass, fc.V, fc.qbar * AC.S, AC.cbar, fc.inertia.Iyy
+    Za = -qS * (d["CL_alpha"] + d["CD"]) / m
+    Zq = -qS * c * d["CL_q"] / (2 * m * U)
+    Zde = -qS * d["CL_de"] / m
+    Ma = qS * c * d["Cm_alpha"] / Iyy
+    Mq = qS * c * c * d["Cm_q"] / (2 * Iyy * U)
+    Mde = qS * c * d["Cm_de"] / Iyy
+    q_over_a = -(Za - Zde * Ma / Mde) / (U + Zq - Zde * Mq / Mde)
+    want = U / G * q_over_a
+    _, met = _metrics("FC1-ND")
+    assert met["n_alpha"].value == pytest.approx(want, rel=1e-9)
+    assert met["n_alpha"].unit == "1/rad"
+    sp_wn = met["short_period.wn"].value
+    assert met["cap"].value == pytest.approx(sp_wn**2 / want, rel=1e-9)
+    assert met["cap"].unit == "1/s^2"
+
+
+def test_phi_beta_from_the_null_space():
+    ca, met = _metrics("FC1")
+    lat = ca.models["lateral"]
+    dr = ca.mode("dutch_roll")
+    v = null_space(lat.A - dr.eigenvalues[0] * np.eye(4), rcond=1e-9)[:, 0]
+    want = abs(v[3] / v[0])
+    assert met["dutch_roll.phi_beta"].value == pytest.approx(want, rel=1e-7)
+    assert met["dutch_roll.zeta_wn"].value == pytest.approx(dr.zeta * dr.wn, rel=1e-12)
+
+
+@pytest.mark.parametrize("cycles,zeta", [(7, 0.0523), (13, 0.0282)])
+def test_cycles_to_tenth_matches_the_derived_23_181_thresholds(cycles, zeta):
+    """requirements-reference.md C.1: 1/10 amplitude in N cycles <=> zeta/sqrt(1-zeta^2) = ln10/(2 pi N).
+    N = 7 -> zeta 0.0523, N = 13 -> zeta 0.0282 (printed to 3 significant digits)."""
+    exact = math.log(10) / (2 * math.pi * cycles)
+    z = exact / math.sqrt(1 + exact**2)
+    assert z == pytest.approx(zeta, abs=5e-5)
+    # and the metric: the amplitude after N cycles of the NT-33A's Dutch roll is one tenth
+    ca, met = _metrics("FC1")
+    dr = ca.mode("dutch_roll")
+    n = met["dutch_roll.cycles_to_tenth"].value
+    sigma, wd = -dr.eigenvalues[0].real, dr.eigenvalues[0].imag
+    assert math.exp(-sigma * n * 2 * math.pi / wd) == pytest.approx(0.1, rel=1e-9)
+
+
+def test_convergent_times_to_double_are_infinite_not_missing():
+    _, met = _metrics("FC1")
+    m = met["spiral.time_to_double"]
+    assert m.value is None and m.reason == "convergent" and m.available
+
+
+def test_unavailable_metrics_name_the_reason():
+    _, met = _metrics("FC1-ND", Cm_alpha=0.02)  # third oscillatory mode: no short period
+    assert met["short_period.zeta"].value is None
+    assert "third oscillatory" in met["short_period.zeta"].reason
+    assert met["cap"].value is None and "short period" in met["cap"].reason
+    assert "needs" in met["roll_performance.time_to_bank_30"].reason
+
+
+def test_wsp_ttheta2():
+    ca, met = _metrics("FC1")
+    from workbench.transfer import transfer_function
+
+    z = max(-r.real for r in transfer_function(ca.models["longitudinal"], "elevator", "theta").zeros)
+    assert met["sp_numerator.wsp_ttheta2"].value == pytest.approx(ca.mode("short_period").wn / z, rel=1e-12)
