@@ -258,9 +258,9 @@ records:
     cases:
       - applies: {categories: [A], phases: [CO, GA], classes: [IV]}
         levels:
-          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, 0.4)"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.4, (0.0 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
           2: &dr_level2 [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.02, (0.05 + 0.009*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
-          3: &dr_level3 [{metric: dutch_roll.zeta, min: 0.0, scale: 0.02}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+          3: &dr_level3 [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.0, (0.0 + 0.005*excess)/dutch_roll.wn))", scale: 0.02}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
       - applies: {categories: [A], classes: [I, IV]}
         levels:
           1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.19, (0.35 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
@@ -292,8 +292,9 @@ records:
     interpretation: >-
       The required zeta_d is the larger of the minimum zeta_d and (minimum zeta_d*wnd + increase)/wnd,
       capped at 0.7 for Class III, exactly as the table and its footnote print it. Where the table
-      prints no zeta_d*wnd minimum ("-": Level 1 CO/GA Class IV, and Level 3) no |phi/beta| increase
-      is applied.
+      prints no zeta_d*wnd minimum ("-": Level 1 CO/GA Class IV, and Level 3) the minimum is taken
+      as 0 and the |phi/beta| increase still applies: the paragraph gives a Level 3 coefficient
+      (0.005), which would mean nothing otherwise.
     notes: >-
       Class III may be excepted from the minimum wnd, with approval, if 3.3.2 through 3.3.2.4.1,
       3.3.5 and 3.3.9.4 are met. Category A: residual oscillations below +-3 mils.
@@ -596,28 +597,28 @@ records:
 
   - id: MIL-F-8785C 3.3.4.3
     title: Roll control forces (Table X, maximum force to meet 3.3.4 to 3.3.4.2)
-    metrics: [roll_force]
+    metrics: [roll_force, breakout.roll]
     cases:
       - applies: {controller: [centerstick, sidestick], classes: [I, II-C, IV], categories: [A, B]}
-        levels: {1: [{metric: roll_force, max: 20, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*20", max: 20, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*30", max: 30, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 35, unit: lbf}]}
       - applies: {controller: [centerstick, sidestick], classes: [I, II-C, IV], categories: [C]}
-        levels: {1: [{metric: roll_force, max: 20, unit: lbf}], 2: [{metric: roll_force, max: 20, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*20", max: 20, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*20", max: 20, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 35, unit: lbf}]}
       - applies: {controller: [centerstick, sidestick], classes: [II-L, III], categories: [A, B]}
-        levels: {1: [{metric: roll_force, max: 25, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*25", max: 25, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*30", max: 30, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 35, unit: lbf}]}
       - applies: {controller: [centerstick, sidestick], classes: [II-L, III], categories: [C]}
-        levels: {1: [{metric: roll_force, max: 25, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 35, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*25", max: 25, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*30", max: 30, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 35, unit: lbf}]}
       - applies: {controller: [wheel], classes: [I, II-C, IV], categories: [A, B]}
-        levels: {1: [{metric: roll_force, max: 40, unit: lbf}], 2: [{metric: roll_force, max: 60, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*40", max: 40, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*60", max: 60, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 70, unit: lbf}]}
       - applies: {controller: [wheel], classes: [I, II-C, IV], categories: [C]}
-        levels: {1: [{metric: roll_force, max: 20, unit: lbf}], 2: [{metric: roll_force, max: 20, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*20", max: 20, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*20", max: 20, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 70, unit: lbf}]}
       - applies: {controller: [wheel], classes: [II-L, III], categories: [A, B]}
-        levels: {1: [{metric: roll_force, max: 50, unit: lbf}], 2: [{metric: roll_force, max: 60, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*50", max: 50, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*60", max: 60, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 70, unit: lbf}]}
       - applies: {controller: [wheel], classes: [II-L, III], categories: [C]}
-        levels: {1: [{metric: roll_force, max: 25, unit: lbf}], 2: [{metric: roll_force, max: 30, unit: lbf}], 3: [{metric: roll_force, max: 70, unit: lbf}]}
+        levels: {1: [{metric: roll_force, min: "breakout.roll + 0.25*25", max: 25, unit: lbf}], 2: [{metric: roll_force, min: "breakout.roll + 0.125*30", max: 30, unit: lbf}], 3: [{metric: roll_force, min: "breakout.roll", max: 70, unit: lbf}]}
     source: {document: MIL-F-8785C, table: X, page: 31}
     verified: true
     verification: vrows 188-197
-    notes: The force must also be no less than the breakout force plus 1/4 (Level 1), 1/8 (Level 2) or 0 (Level 3) of the Table X value.
+    notes: At most the Table X force, and at least the breakout force plus 1/4 (Level 1), 1/8 (Level 2) or 0 (Level 3) of it.
 
   - id: MIL-F-8785C 3.3.4.5
     title: Wheel throw needed for the roll performance

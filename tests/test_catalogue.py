@@ -22,7 +22,10 @@ GOOD = {
             "id": "TEST-1 1.1",
             "title": "Short-period damping",
             "metrics": ["short_period.zeta"],
-            "levels": {1: [{"metric": "short_period.zeta", "min": 0.4}], 2: [{"metric": "short_period.zeta", "min": 0.2}]},
+            "levels": {
+                1: [{"metric": "short_period.zeta", "min": 0.4}],
+                2: [{"metric": "short_period.zeta", "min": 0.2}],
+            },
             "source": {"document": "TEST-1", "page": 1},
             "verified": False,
         }
@@ -52,14 +55,26 @@ LEVEL = ("records", 0, "levels", "1", 0)
 BAD = {
     "unknown key": (_mutate(("records", 0, "titel"), "x"), ["record 'TEST-1 1.1'", "titel", "unknown key"]),
     "missing verified": (_mutate(("records", 0, "verified"), KeyError), ["record 'TEST-1 1.1'", "verified"]),
-    "unknown metric": (_mutate(("records", 0, "metrics"), ["short_period.zeda"]), ["record 'TEST-1 1.1'", "metrics", "did you mean 'short_period.zeta'"]),
-    "unknown name in formula": (_mutate(LEVEL + ("min",), "0.1 + foo"), ["record 'TEST-1 1.1'", "levels.1[0].min", "unknown name 'foo'"]),
-    "call of a non-whitelisted function": (_mutate(LEVEL + ("min",), "__import__('os').system('true')"), ["record 'TEST-1 1.1'", "only the functions"]),
+    "unknown metric": (
+        _mutate(("records", 0, "metrics"), ["short_period.zeda"]),
+        ["record 'TEST-1 1.1'", "metrics", "did you mean 'short_period.zeta'"],
+    ),
+    "unknown name in formula": (
+        _mutate(LEVEL + ("min",), "0.1 + foo"),
+        ["record 'TEST-1 1.1'", "levels.1[0].min", "unknown name 'foo'"],
+    ),
+    "call of a non-whitelisted function": (
+        _mutate(LEVEL + ("min",), "__import__('os').system('true')"),
+        ["record 'TEST-1 1.1'", "only the functions"],
+    ),
     "dunder attribute": (_mutate(LEVEL + ("min",), "short_period.__class__"), ["unknown name"]),
     "formula syntax": (_mutate(LEVEL + ("min",), "0.1 +"), ["does not parse"]),
     "zero limit without scale": (_mutate(LEVEL + ("min",), 0), ["zero limit needs `scale`"]),
     "no bound": (_mutate(LEVEL + ("min",), KeyError), ["min, max or both"]),
-    "bad level key": (_mutate(("records", 0, "levels"), {"4": [{"metric": "short_period.zeta", "min": 0.1}]}), ["level key '4'"]),
+    "bad level key": (
+        _mutate(("records", 0, "levels"), {"4": [{"metric": "short_period.zeta", "min": 0.1}]}),
+        ["level key '4'"],
+    ),
     "unit of the wrong dimension": (_mutate(LEVEL + ("unit",), "ft"), ["levels.1[0].unit", "cannot express"]),
     "wrong id prefix": (_mutate(("records", 0, "id"), "OTHER 1.1"), ["must start with the document name"]),
     "unknown class": (_mutate(("records", 0, "applies"), {"classes": ["V"]}), ["unknown class 'V'"]),

@@ -8,17 +8,17 @@ Levels and margins below were computed by hand from MIL-F-8785C as printed
 from __future__ import annotations
 
 import json
-from functools import lru_cache
+from functools import cache
 
 import pytest
 
-from workbench.database import embedded_path
 from workbench.aircraft import load_aircraft
 from workbench.catalogue import load_catalogue
+from workbench.database import embedded_path
 from workbench.results import results_document
 
 
-@lru_cache(maxsize=None)
+@cache
 def _doc(aircraft: str) -> dict:
     return json.loads(json.dumps(results_document(load_aircraft(embedded_path(aircraft)), catalogue=load_catalogue())))
 
@@ -99,8 +99,12 @@ def test_hand_worked_level(aircraft, condition, requirement, level, status, marg
 def test_every_embedded_aircraft_has_modal_findings_with_reasons():
     """All applicable modal paragraphs give findings; nothing is not-evaluated without a reason."""
     modal = {
-        "MIL-F-8785C 3.2.1.2", "MIL-F-8785C 3.2.2.1.1", "MIL-F-8785C 3.2.2.1.2",
-        "MIL-F-8785C 3.3.1.1", "MIL-F-8785C 3.3.1.2", "MIL-F-8785C 3.3.1.3",
+        "MIL-F-8785C 3.2.1.2",
+        "MIL-F-8785C 3.2.2.1.1",
+        "MIL-F-8785C 3.2.2.1.2",
+        "MIL-F-8785C 3.3.1.1",
+        "MIL-F-8785C 3.3.1.2",
+        "MIL-F-8785C 3.3.1.3",
     }
     from workbench.database import embedded_ids
 

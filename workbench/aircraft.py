@@ -31,6 +31,7 @@ from pydantic import (
 )
 
 from . import atmosphere
+from .blocks import Controls, Engine, EngineOut, Limits, Speeds, merge
 from .errors import InputError
 from .units import G0, UnitParseError, to_internal
 
@@ -311,6 +312,11 @@ class ConditionModel(_Strict):
     required_level: Literal[1, 2, 3] = 1
     aero: Aero | None = None
     dimensional: Dimensional | None = None
+    controls: Controls | None = None
+    engines: list[Engine] | None = None
+    engine_out: EngineOut | None = None
+    speeds: Speeds | None = None
+    limits: Limits | None = None
 
     @field_validator("id")
     @classmethod
@@ -364,7 +370,13 @@ class AircraftModel(_Strict):
     basis: list[str]
     source: str
     notes: str | None = None
+    part23_category: Literal["normal", "utility", "acrobatic", "commuter"] | None = None
     geometry: Geometry
+    controls: Controls | None = None
+    engines: list[Engine] | None = None
+    engine_out: EngineOut | None = None
+    speeds: Speeds | None = None
+    limits: Limits | None = None
     conditions: list[ConditionModel] = Field(min_length=1)
 
     @field_validator("class_")
@@ -393,6 +405,10 @@ class AircraftModel(_Strict):
             if cond.id in seen:
                 raise ValueError(f"duplicate condition id {cond.id!r}")
             seen.add(cond.id)
+        for block in (self.engines, *(c.engines for c in self.conditions)):
+            ids = [e.id for e in block or []]
+            if len(ids) != len(set(ids)):
+                raise ValueError("duplicate engine id")
         return self
 
 
@@ -443,6 +459,11 @@ class FlightCondition:
     description: str | None = None
     source: str | None = None
     required_level: int = 1  # MIL-F-8785C 3.1.10: 1 normally, 2 or 3 for failure states
+    controls: Controls | None = None
+    engines: tuple[Engine, ...] | None = None
+    engine_out: EngineOut | None = None
+    speeds: Speeds | None = None
+    limits: Limits | None = None
     estimated: tuple[str, ...] = ()  # keys whose values carry `estimated:` provenance
     warnings: tuple[str, ...] = ()
 
@@ -479,6 +500,7 @@ class Aircraft:
     sha256: str = ""
     notes: str | None = None
     provenance: dict[str, str] = field(default_factory=dict)
+    part23_category: str | None = None
 
     def condition(self, cid: str) -> FlightCondition:
         for c in self.conditions:
@@ -667,6 +689,11 @@ def _resolve_condition(c: ConditionModel, estimated_paths: list[str], path: str)
         description=c.description,
         source=c.source,
         required_level=c.required_level,
+        controls=c.controls,
+        engines=tuple(c.engines) if c.engines is not None else None,
+        engine_out=c.engine_out,
+        speeds=c.speeds,
+        limits=c.limits,
         estimated=tuple(sorted(estimated_paths)),
         warnings=tuple(notes),
     )
@@ -724,6 +751,14 @@ def parse_aircraft(text: str, path: str = "<string>", stem: str | None = None) -
     try:
         model = AircraftModel.model_validate(data)
         _post_validate(model)
+        # blocks at aircraft level apply to every condition; a condition's own keys win
+        blocks = [b for b in ("controls", "engines", "engine_out", "speeds", "limits") if b in data]
+        if blocks:
+            data = dict(data)
+            data["conditions"] = [
+                merge({b: data[b] for b in blocks}, c) if isinstance(c, dict) else c for c in data["conditions"]
+            ]
+            model = AircraftModel.model_validate(data)
     except ValidationError as exc:
         errors = exc.errors()
         # an unknown key usually explains a "missing" one (a typo): report it first
@@ -769,6 +804,7 @@ def parse_aircraft(text: str, path: str = "<string>", stem: str | None = None) -
         path=path,
         sha256=hashlib.sha256(text.encode()).hexdigest(),
         notes=model.notes,
+        part23_category=model.part23_category,
         provenance={".".join(map(str, p)): note for p, note in sorted(found.items(), key=lambda kv: str(kv[0]))},
     )
 

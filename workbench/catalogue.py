@@ -305,10 +305,6 @@ class Record(_Strict):
             return [Case(levels=self.levels)]
         return []
 
-    @property
-    def document(self) -> str:
-        return self.source.document or self.id.rsplit(" ", 1)[0]
-
 
 class Document(_Strict):
     document: str
@@ -340,11 +336,14 @@ class Catalogue:
         hint = f"; did you mean {', '.join(repr(n) for n in near)}?" if near else ""
         raise InputError(f"no requirement {rid!r} in the catalogue{hint}")
 
-    def grading(self, record: Record) -> str:
+    def document_of(self, record: Record) -> Document:
         for d in self.documents.values():
-            if record in d.records:
-                return d.grading
-        return "levels"
+            if any(r is record for r in d.records):
+                return d
+        raise KeyError(record.id)
+
+    def grading(self, record: Record) -> str:
+        return self.document_of(record).grading
 
 
 # ------------------------------------------------------------------ validation
@@ -430,6 +429,15 @@ def unit_factor(unit: str | None, metric: str) -> float:
     return 1.0 if unit is None else _unit_factor(unit, DECLARED[metric])
 
 
+def _id_matches(rid: str, document: str) -> bool:
+    """'MIL-F-8785C 3.3.1.1'; '14 CFR 25.181(b)' for '14 CFR 25'; 'CS 25.149' for 'CS-25'."""
+    forms = {document + " ", document + "."}
+    if "-" in document:
+        head, _, tail = document.rpartition("-")
+        forms |= {f"{head} {tail}.", f"{head} AMC"}
+    return any(rid.startswith(f) for f in forms)
+
+
 def load_document(path: Path) -> tuple[Document, str]:
     text = _read(path)
     try:
@@ -463,10 +471,11 @@ def load_document(path: Path) -> tuple[Document, str]:
         if rec.id in seen:
             raise CatalogueError(f"duplicate record id {rec.id!r}", file=str(path), record=rec.id, key="id")
         seen.add(rec.id)
-        if not rec.id.startswith(doc.document + " "):
-            raise CatalogueError(
-                f"record id must start with the document name {doc.document!r}", file=str(path), record=rec.id, key="id"
+        if not _id_matches(rec.id, doc.document):
+            msg = (
+                f"record id must start with the document name {doc.document!r} (or its citation form, '14 CFR 25.181')"
             )
+            raise CatalogueError(msg, file=str(path), record=rec.id, key="id")
         for case in rec.all_cases():
             keys = set(case.levels)
             if keys and (keys == {"pass"}) != (doc.grading == "pass-fail"):

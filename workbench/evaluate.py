@@ -123,12 +123,12 @@ def _applies(a: Applies, ctx: Context) -> str | None:
     return None
 
 
-def applicable_records(catalogue: Catalogue, basis: tuple[str, ...]) -> list[tuple[Record, str]]:
-    """(record, grading) of every document in ``basis``, in catalogue order."""
-    out: list[tuple[Record, str]] = []
+def applicable_records(catalogue: Catalogue, basis: tuple[str, ...]) -> list[tuple[Record, str, str]]:
+    """(record, document, grading) of every document in ``basis``, in catalogue order."""
+    out: list[tuple[Record, str, str]] = []
     for name, doc in catalogue.documents.items():
         if name in basis:
-            out.extend((r, doc.grading) for r in doc.records if r.kind != "note")
+            out.extend((r, name, doc.grading) for r in doc.records if r.kind != "note")
     return out
 
 
@@ -143,7 +143,7 @@ def _namespace(ctx: Context) -> tuple[dict[str, Any], dict[str, str]]:
     for key, m in ctx.metrics.items():
         if m.value is not None:
             v = m.value
-        elif m.reason == "convergent":
+        elif m.infinite:
             v = math.inf
         else:
             missing[key] = m.reason or "not available"
@@ -231,13 +231,13 @@ def _value(m: Metric) -> float:
     return math.inf if m.value is None else m.value
 
 
-def _base(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
+def _base(rec: Record, grading: str, ctx: Context, document: str | None) -> dict[str, Any]:
     primary = rec.metrics[0] if rec.metrics else None
     m = ctx.metrics.get(primary) if primary else None
     d: dict[str, Any] = {
         "requirement": rec.id,
         "title": rec.title,
-        "document": rec.document,
+        "document": document or rec.source.document,
         "grading": grading,
         "metric": primary,
         "value": m.value if m else None,
@@ -250,8 +250,8 @@ def _base(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
         "reason": None,
         "verified": rec.verified,
     }
-    if m is not None and m.value is None and m.reason == "convergent":
-        d["value_note"] = "convergent (infinite time to double)"
+    if m is not None and m.value is None and m.infinite:
+        d["value_note"] = f"infinite ({m.reason})"
     if rec.interpretation:
         d["interpretation"] = rec.interpretation
     if ctx.estimated_inputs:
@@ -259,9 +259,9 @@ def _base(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
     return d
 
 
-def evaluate_record(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
+def evaluate_record(rec: Record, grading: str, ctx: Context, document: str | None = None) -> dict[str, Any]:
     """One finding (a plain dict in the results contract)."""
-    d = _base(rec, grading, ctx)
+    d = _base(rec, grading, ctx, document)
     if rec.kind == "qualitative":
         d["status"] = "not-evaluated"
         d["reason"] = f"qualitative requirement: {rec.notes or rec.title}"
@@ -288,6 +288,9 @@ def evaluate_record(rec: Record, grading: str, ctx: Context) -> dict[str, Any]:
     if case.prohibited:
         return {**d, "level": None, "status": "fail", "reason": case.prohibited, "margin": None}
     names, missing = _namespace(ctx)
+    for n in _needed(case, rec):
+        if n in DECLARED and n not in ctx.metrics:
+            missing[n] = "not computed"
     need = sorted(n for n in _needed(case, rec) if n in missing)
     if need:
         return {**d, "status": "not-evaluated", "reason": "; ".join(f"{n}: {missing[n]}" for n in need)}
@@ -332,4 +335,4 @@ def _min_margin(checks: list[dict[str, Any]]) -> float | None:
 
 
 def evaluate_condition(catalogue: Catalogue, basis: tuple[str, ...], ctx: Context) -> list[dict[str, Any]]:
-    return [evaluate_record(rec, grading, ctx) for rec, grading in applicable_records(catalogue, basis)]
+    return [evaluate_record(rec, grading, ctx, doc) for rec, doc, grading in applicable_records(catalogue, basis)]

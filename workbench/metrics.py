@@ -48,14 +48,21 @@ __all__ = ["Metric", "METRICS", "PENDING", "DECLARED", "compute_metrics", "metri
 class Metric:
     value: float | None
     unit: str
-    reason: str | None = None  # why value is None (or a note such as "convergent")
+    reason: str | None = None  # why value is None, or the note on an infinite value
+    infinite: bool = False  # value is +infinity (a convergent mode, a bank never reached)
+
+    def __post_init__(self) -> None:
+        if self.value is None and self.reason == _INF_NOTE:
+            object.__setattr__(self, "infinite", True)
 
     @property
     def available(self) -> bool:
-        return self.value is not None or self.reason == "convergent"
+        return self.value is not None or self.infinite
 
     def as_dict(self) -> dict:
         d: dict = {"value": self.value, "unit": self.unit}
+        if self.infinite:
+            d["infinite"] = True
         if self.reason:
             d["note" if self.available else "reason"] = self.reason
         return d
@@ -66,6 +73,10 @@ _INF_NOTE = "convergent"
 
 class _MissingError(Exception):
     pass
+
+
+class _InfiniteError(Exception):
+    """The metric is +infinity; the message says why."""
 
 
 def _mode(ca: ConditionAnalysis, name: str) -> Mode:
@@ -237,28 +248,21 @@ _NONLIN = "data beyond a linear bare-airframe model, not computed by this versio
 
 #: metrics the catalogue may name that this version does not compute: (unit, what is needed)
 PENDING: dict[str, tuple[str, str]] = {
-    **{f"roll_performance.time_to_bank_{a}": ("s", _ROLL) for a in (25, 30, 45, 50, 60, 90, 180, 360)},
     **{
         f"roll_performance_loaded.time_to_bank_{a}": ("s", _ROLL + " (rolls started at load factor)")
         for a in (30, 50, 90, 180)
     },
-    "roll_performance.time_reverse_30": ("s", _ROLL + " (30 deg bank to 30 deg the other way)"),
-    "roll_performance.time_reverse_20": ("s", _ROLL + " (20 deg bank to 20 deg the other way)"),
-    "roll_rate_oscillation.ratio": ("percent", _ROLL),
     "sideslip_excursion.adverse": ("deg", _ROLL),
     "sideslip_excursion.proverse": ("deg", _ROLL),
     "roll_force": ("lbf", _FORCES),
     "roll_force_min": ("lbf", _FORCES),
     "roll_sensitivity": ("deg/lbf", _FORCES + " (bank angle in 1 s per lb)"),
     "wheel_throw": ("deg", _FORCES),
-    "stick_force_per_g": ("lbf/g", _FORCES),
-    "stick_force_at_limit": ("lbf", _FORCES + " (force to reach the limit load factor)"),
     "pitch_force_per_deflection": ("lbf/in", _FORCES),
     "pitch_force_per_degree": ("lbf/deg", _FORCES + " (side-stick force per degree)"),
     "roll_force.dihedral": ("lbf", _FORCES),
     "roll_force.crosswind": ("lbf", _FORCES),
     "pio_inverse_amplitude": ("lbf/g", _FORCES + " (minimum of |Fs/nz| above 1 rad/s)"),
-    "speed_stability.force_gradient": ("lbf/kt", _FORCES + " (stick force against speed)"),
     "speed_stability.unstable_gradient": ("lbf", _FORCES + " (unstable gradient, lb per 0.01 M)"),
     "speed_stability.unstable_force_change": ("lbf", _FORCES),
     "flight_path.dgamma_dV": ("deg/kt", "a thrust model at Vo_min, not yet computed by this version"),
@@ -290,18 +294,19 @@ PENDING: dict[str, tuple[str, str]] = {
     "control_force.roll_prolonged": ("lbf", _FORCES + " (long-term, prolonged application)"),
     "control_force.yaw_prolonged": ("lbf", _FORCES + " (long-term, prolonged application)"),
     "speed_stability.free_return": ("dimensionless", _FORCES + " (free-return speed band as a fraction of trim speed)"),
-    "engine_out.vmc_ratio": ("dimensionless", _ENGINE + " (Vmc over the reference stall speed)"),
-    "engine_out.pedal_force": ("lbf", _ENGINE),
-    "engine_out.bank": ("deg", _ENGINE),
-    "engine_out.roll_control_fraction": ("dimensionless", _ENGINE),
     "engine_out.runway_deviation": ("ft", _ENGINE),
     "engine_out.bank_after_failure": ("deg", _ENGINE),
-    "engine_out.time_to_bank_20": ("s", _ENGINE),
     "engine_out.heading_change": ("deg", _ENGINE),
 }
 
+from .performance import PERFORMANCE  # noqa: E402  (performance uses the errors defined above)
+
 #: every metric name the catalogue may use, with its unit
-DECLARED: dict[str, str] = {**{k: u for k, (_f, u) in METRICS.items()}, **{k: u for k, (u, _n) in PENDING.items()}}
+DECLARED: dict[str, str] = {
+    **{k: u for k, (_f, u) in METRICS.items()},
+    **{k: u for k, (_f, u) in PERFORMANCE.items()},
+    **{k: u for k, (u, _n) in PENDING.items()},
+}
 
 
 def metric_unit(name: str) -> str:
@@ -310,19 +315,30 @@ def metric_unit(name: str) -> str:
 
 def compute_metrics(ca: ConditionAnalysis) -> dict[str, Metric]:
     out: dict[str, Metric] = {}
-    for name, (fn, unit) in METRICS.items():
+    cache: dict = {}
+    registry = [(name, (lambda ca, _c, fn=fn: fn(ca)), unit) for name, (fn, unit) in METRICS.items()]
+    registry += [(name, fn, unit) for name, (fn, unit) in PERFORMANCE.items()]
+    for name, fn, unit in registry:
         try:
             with np.errstate(all="ignore"):
-                value = fn(ca)
+                value = fn(ca, cache)
         except _MissingError as exc:
             out[name] = Metric(None, unit, str(exc))
             continue
-        if math.isinf(value):
-            out[name] = Metric(None, unit, _INF_NOTE)
+        except _InfiniteError as exc:
+            out[name] = Metric(None, unit, str(exc), infinite=True)
+            continue
+        except (np.linalg.LinAlgError, ZeroDivisionError, OverflowError, ArithmeticError, ValueError) as exc:
+            # degenerate data (a singular trim, an overflowing response): say so, never guess
+            out[name] = Metric(None, unit, f"could not be computed from these data ({exc.__class__.__name__}: {exc})")
+            continue
+        if math.isinf(value) and value > 0:
+            out[name] = Metric(None, unit, _INF_NOTE, infinite=True)
         elif not math.isfinite(value):
             out[name] = Metric(None, unit, "not finite")
         else:
             out[name] = Metric(float(value), unit)
     for name, (unit, needs) in PENDING.items():
-        out[name] = Metric(None, unit, f"needs {needs}")
+        if name not in out:
+            out[name] = Metric(None, unit, f"needs {needs}")
     return out

@@ -1,0 +1,167 @@
+"""Roll performance: the response to an abrupt full roll-control input.
+
+MIL-F-8785C 3.3.4 times the bank-angle change from the first application of control,
+abrupt inputs, pitch controls fixed; here the rudder is fixed too (the conservative
+reading where the paragraph allows pedals). The input is a step of ``aileron.max``
+— a ramp when the file gives a ``rate_limit``, through a first-order lag when it gives
+an ``actuator`` time constant — into the linear lateral-directional model, from wings
+level. The response is exact for such inputs (``scipy.signal.lsim`` with linear
+interpolation of the input between samples, i.e. the matrix exponential), sampled every
+:data:`DT` seconds; crossing times are interpolated between samples.
+
+A bank change from a steady bank (14 CFR 23.157: 30 deg to 30 deg the other way) is, in
+a linear model trimmed in that bank, the same change from wings level: 60 deg.
+Bank changes beyond about 60 deg leave the small-perturbation range of the model; the
+results say so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal
+
+from .blocks import Surface
+from .linear_model import LinearModel
+
+__all__ = ["RollResponse", "roll_response", "time_to_bank", "BANK_ANGLES", "DT", "speed_range"]
+
+DT = 0.005  # s
+T_MAX = 15.0  # s
+BANK_ANGLES = (25, 30, 45, 50, 60, 90, 180, 360)  # deg
+LINEAR_LIMIT_DEG = 60.0
+
+
+@dataclass(frozen=True)
+class RollResponse:
+    t: np.ndarray  # s
+    phi: np.ndarray  # rad, body-axis bank angle
+    p: np.ndarray  # rad/s, body-axis roll rate
+    beta: np.ndarray  # rad
+    delta: np.ndarray  # rad, aileron deflection actually applied
+    command: float  # rad
+
+    def time_to(self, bank_deg: float) -> float | None:
+        """First time |phi| reaches ``bank_deg`` (interpolated), or None within the run."""
+        target = math.radians(bank_deg)
+        a = np.abs(self.phi)
+        idx = np.nonzero(a >= target)[0]
+        if idx.size == 0:
+            return None
+        i = int(idx[0])
+        if i == 0:
+            return 0.0
+        t0, t1, a0, a1 = self.t[i - 1], self.t[i], a[i - 1], a[i]
+        return float(t0 + (target - a0) * (t1 - t0) / (a1 - a0))
+
+    def roll_rate_ratio(self, window_deg: float = 90.0) -> float:
+        """MIL-F-8785C 3.3.2.2: roll rate at the first minimum after the first peak, as a
+        percentage of the rate at that peak, within the first ``window_deg`` of bank.
+        100 when the roll rate does not oscillate in that window."""
+        t_end = self.time_to(window_deg)
+        n = len(self.t) if t_end is None else int(np.searchsorted(self.t, t_end)) + 1
+        # the direction of roll the command produces (the aileron sign convention may be either)
+        p = self.p[:n] * math.copysign(1.0, float(self.phi[n - 1]) or 1.0)
+        dp = np.diff(p)
+        peaks = np.nonzero((dp[:-1] > 0) & (dp[1:] <= 0))[0]
+        if peaks.size == 0:
+            return 100.0
+        k = int(peaks[0]) + 1
+        mins = np.nonzero((dp[k:-1] < 0) & (dp[k + 1 :] >= 0))[0]
+        if mins.size == 0:
+            return 100.0
+        m = k + int(mins[0]) + 1
+        return float(100.0 * p[m] / p[k])
+
+
+def _input(t: np.ndarray, surface: Surface, sign: float) -> tuple[np.ndarray, float]:
+    amp = surface.travel(sign)
+    assert amp is not None
+    u = np.full_like(t, amp * sign)
+    if surface.rate_limit is not None:
+        u = np.sign(sign) * np.minimum(surface.rate_limit * t, amp)
+    u[0] = 0.0 if surface.rate_limit is not None else u[0]
+    return u, amp * sign
+
+
+def roll_response(model: LinearModel, aileron: Surface, sign: float = 1.0, t_max: float = T_MAX) -> RollResponse:
+    """Response of the lateral model to full aileron (rudder fixed) from trimmed wings-level flight."""
+    t = np.arange(0.0, t_max + DT / 2, DT)
+    A, B = model.A, model.B[:, [0]]
+    n = A.shape[0]
+    u, command = _input(t, aileron, sign)
+    if aileron.actuator is not None:
+        # delta_dot = (delta_cmd - delta)/tau, the surface deflection becomes a state
+        tau = aileron.actuator
+        Aa = np.zeros((n + 1, n + 1))
+        Aa[:n, :n], Aa[:n, n] = A, B[:, 0]
+        Aa[n, n] = -1.0 / tau
+        Ba = np.zeros((n + 1, 1))
+        Ba[n, 0] = 1.0 / tau
+        sys = signal.StateSpace(Aa, Ba, np.eye(n + 1), np.zeros((n + 1, 1)))
+        _, _, x = signal.lsim(sys, u, t, interp=True)
+        delta = x[:, n]
+        x = x[:, :n]
+    else:
+        sys = signal.StateSpace(A, B, np.eye(n), np.zeros((n, 1)))
+        if aileron.rate_limit is None:
+            # an abrupt step: full deflection from t = 0+
+            _, _, x = signal.lsim(sys, u, t, interp=False)
+        else:
+            _, _, x = signal.lsim(sys, u, t, interp=True)
+        delta = u
+    x = np.atleast_2d(x)
+    s, c = math.sin(model.alpha0), math.cos(model.alpha0)
+    p_body = c * x[:, 1] - s * x[:, 2]
+    return RollResponse(t, x[:, 3], p_body, x[:, 0], np.asarray(delta), command)
+
+
+def time_to_bank(response: RollResponse, angles: tuple[int, ...] = BANK_ANGLES) -> dict[int, float | None]:
+    return {a: response.time_to(a) for a in angles}
+
+
+KT = 1.6878099  # ft/s per knot
+
+
+def speed_range(klass: str, V_eas: float, speeds) -> str | None:
+    """MIL-F-8785C speed range (3.3.4.1 Class IV, 3.3.4.2 Class III) of an equivalent airspeed.
+
+    The Level 1 definitions (operational envelope, Vo_min/Vo_max) are used; a speed they
+    leave in no range (they have gaps when Vo_min > Vmin) falls back to the Level 2 and 3
+    definitions (Vmin/Vmax). None when the needed speeds are missing.
+    """
+    if speeds is None or speeds.Vmin is None or speeds.Vmax is None:
+        return None
+    vmin, vmax = speeds.Vmin, speeds.Vmax
+    vomin = speeds.Vo_min if speeds.Vo_min is not None else vmin
+    vomax = speeds.Vo_max if speeds.Vo_max is not None else vmax
+    v = V_eas
+    if klass == "IV":
+        level1 = [
+            ("VL", vomin, vmin + 20 * KT, False),
+            ("L", max(vmin + 20 * KT, vomin), 1.4 * vmin, False),
+            ("M", 1.4 * vomin, min(0.7 * vmax, vomax), False),
+            ("H", min(0.7 * vmax, vomax), vomax, True),
+        ]
+        level23 = [
+            ("VL", vmin, vmin + 20 * KT, True),
+            ("L", vmin + 20 * KT, 1.4 * vmin, False),
+            ("M", 1.4 * vmin, 0.7 * vmax, False),
+            ("H", 0.7 * vmax, vmax, True),
+        ]
+    elif klass == "III":
+        level1 = [
+            ("L", vomin, 1.8 * vmin, False),
+            ("M", max(1.8 * vmin, vomin), min(0.7 * vmax, vomax), False),
+            ("H", min(0.7 * vmax, vomax), vomax, True),
+        ]
+        level23 = [("L", vmin, 1.8 * vmin, False), ("M", 1.8 * vmin, 0.7 * vmax, False), ("H", 0.7 * vmax, vmax, True)]
+    else:
+        return None
+    for table in (level1, level23):
+        for name, lo, hi, closed in table:
+            if lo <= v < hi or (closed and v == hi):
+                return name
+    return None
