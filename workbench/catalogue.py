@@ -472,9 +472,7 @@ def load_document(path: Path) -> tuple[Document, str]:
             raise CatalogueError(f"duplicate record id {rec.id!r}", file=str(path), record=rec.id, key="id")
         seen.add(rec.id)
         if not _id_matches(rec.id, doc.document):
-            msg = (
-                f"record id must start with the document name {doc.document!r} (or its citation form, '14 CFR 25.181')"
-            )
+            msg = f"record id must start with the document name {doc.document!r} (or a citation: '14 CFR 25.181')"
             raise CatalogueError(msg, file=str(path), record=rec.id, key="id")
         for case in rec.all_cases():
             keys = set(case.levels)

@@ -316,7 +316,10 @@ def metric_unit(name: str) -> str:
 def compute_metrics(ca: ConditionAnalysis) -> dict[str, Metric]:
     out: dict[str, Metric] = {}
     cache: dict = {}
-    registry = [(name, (lambda ca, _c, fn=fn: fn(ca)), unit) for name, (fn, unit) in METRICS.items()]
+    def modal(fn: Callable[[ConditionAnalysis], float]) -> Callable[[ConditionAnalysis, dict], float]:
+        return lambda ca, _cache: fn(ca)
+
+    registry = [(name, modal(fn), unit) for name, (fn, unit) in METRICS.items()]
     registry += [(name, fn, unit) for name, (fn, unit) in PERFORMANCE.items()]
     for name, fn, unit in registry:
         try:

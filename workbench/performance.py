@@ -226,7 +226,8 @@ def _vmc_for(kind: str) -> Fn:
         v = cache[key]
         if v is None:
             raise _MissingError(
-                f"a {kind}-limited Vmc below {equivalent_airspeed(ca, 0.2 * eo['model'].V) / KT:.0f} kt (outside the model's range)"
+                f"a {kind}-limited Vmc below {equivalent_airspeed(ca, 0.2 * eo['model'].V) / KT:.0f} kt"
+                " (outside the model's range)"
             )
         return equivalent_airspeed(ca, v) / KT
 
@@ -294,9 +295,9 @@ PERFORMANCE: dict[str, tuple[Fn, str]] = {
     "static_margin.stick_fixed": (_margin(False), "dimensionless"),
     "static_margin.stick_free": (_margin(True), "dimensionless"),
     **{
-        f"engine_out.{case}.{k}": (_trim_value(case, a), "deg")
+        f"engine_out.{case}.{k}": (_trim_value(case, k), "deg")
         for case in ("phi0", "phi5")
-        for k, a in (("beta", "beta"), ("delta_a", "delta_a"), ("delta_r", "delta_r"))
+        for k in ("beta", "delta_a", "delta_r")
     },
     "engine_out.vmc_rudder": (_vmc_for("rudder"), "kt"),
     "engine_out.vmc_aileron": (_vmc_for("aileron"), "kt"),
