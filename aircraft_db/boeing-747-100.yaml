@@ -26,6 +26,21 @@ notes: >-
   the non-dimensional Table IX-2 (stability axes), which has no drag-speed or thrust derivatives,
   so its phugoid is not comparable with FC2's. Flight phases are assigned, not from the report.
 geometry: {S: 5500 ft^2, b: 195.68 ft, cbar: 27.31 ft}      # Fig. IX-2 (p.213), via A
+# Controls and engines: CR-2144 gives neither control travels nor engine positions (a gap noted
+# in aircraft-data.md section 4). The values below are stated estimates, shown as such in reports.
+# No aileron travel is given: CR-2144 does not say what angle its L'da, N'da are per (wheel or an
+# equivalent aileron/spoiler angle), and 20 deg of a typical aileron would give a 747 an
+# implausible 10 s to 30 deg of bank. Roll performance is therefore not evaluated.
+controls:
+  controller: wheel
+  rudder:
+    max: {value: 25 deg, estimated: "typical transport rudder travel; not in CR-2144"}
+engines:             # four JT9D-7 (CR-2144); positions and thrust estimated
+  - {id: "1", y: {value: -69 ft, estimated: "0.70 of the semi-span (195.68/2 ft)"}, thrust: {value: 45000 lbf, estimated: "JT9D-7 take-off rating, about 45,000 lbf (public engine data)"}}
+  - {id: "2", y: {value: -39 ft, estimated: "0.40 of the semi-span"}, thrust: {value: 45000 lbf, estimated: "JT9D-7 take-off rating"}}
+  - {id: "3", y: {value: 39 ft, estimated: "0.40 of the semi-span"}, thrust: {value: 45000 lbf, estimated: "JT9D-7 take-off rating"}}
+  - {id: "4", y: {value: 69 ft, estimated: "0.70 of the semi-span"}, thrust: {value: 45000 lbf, estimated: "JT9D-7 take-off rating"}}
+engine_out: {drag_yaw_factor: {value: 0.1, estimated: "windmilling-fan drag, a typical 10 % of the thrust moment"}}
 conditions:
   - id: FC1
     description: h 0 ft, M 0.198, V 221 ft/s TAS, W 564,032 lb

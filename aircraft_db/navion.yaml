@@ -24,6 +24,14 @@ geometry:
   S: {value: 184 ft^2, published: "CR-96008 Fig. X-1 (Table X-A prints 180; see the header)"}
   b: 33.4 ft          # Table X-A
   cbar: 5.7 ft        # Table X-A
+# Control travels: FAA Type Certificate Data Sheet A-782 (Navion L-17A), as transcribed by T2:
+# elevator 30 up / 20 down, aileron 25 up / 17 down, rudder 23 R / 17 L (deg). Teper's aileron
+# and rudder derivatives are per rad of one deflection angle; the mean travels are used.
+controls:
+  controller: wheel
+  elevator: {max_up: 30 deg, max_down: 20 deg}
+  aileron: {max: {value: 21 deg, estimated: "mean of 25 up / 17 down (TCDS A-782), taking Teper's delta_a as the mean aileron angle"}}
+  rudder: {max: {value: 17 deg, estimated: "the smaller of 23 R / 17 L (TCDS A-782)"}}
 conditions:
   - id: nominal
     description: sea level, M 0.158, 176 ft/s, W 2750 lb, c.g. 0.295 cbar, level flight

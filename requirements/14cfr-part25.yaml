@@ -367,7 +367,7 @@ records:
     title: Dutch roll positively damped with controls free
     metrics: [dutch_roll.zeta]
     levels:
-      pass: [{metric: dutch_roll.zeta, min: 0, scale: 0.02, label: "positively damped"}]
+      pass: [{metric: dutch_roll.zeta, min: 0, strict: true, scale: 0.02, label: "positively damped (a decaying envelope)"}]
     source: {document: 14 CFR 25, page: 392, url: "https://lexbuild.dev/ecfr/title-14/chapter-I/part-25/section-25.181", note: "S13 lexbuild; S10 2014 p.392 and the 2024 copy"}
     verified: true
     verification: "V2: S13 lexbuild, S10 2014 p.392 and the 2024 copy"

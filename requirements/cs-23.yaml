@@ -205,7 +205,7 @@ records:
   - id: CS 23.157(a) (W > 6000 lb)
     title: Rate of roll, takeoff, W > 6,000 lb ((W + 500)/1,300 s, not more than 10 s)
     metrics: [roll_performance.time_reverse_30]
-    applies: {phases: [TO], weight_min: "6000 lbf"}
+    applies: {phases: [TO], weight_above: "6000 lbf"}
     levels:
       pass: [{metric: roll_performance.time_reverse_30, max: "min((weight + 500.0)/1300.0, 10.0)", unit: s}]
     source: {document: CS-23, amendment: "up to Amendment 4 (legacy)", note: "text not read (reference C.4, M)"}
@@ -222,7 +222,7 @@ records:
       - applies: {weight_max: "6000 lbf"}
         levels:
           pass: [{metric: roll_performance.time_reverse_30, max: 4, unit: s}]
-      - applies: {weight_min: "6000 lbf"}
+      - applies: {weight_above: "6000 lbf"}
         levels:
           pass: [{metric: roll_performance.time_reverse_30, max: "min((weight + 2800.0)/2200.0, 7.0)", unit: s}]
     source: {document: CS-23, amendment: "up to Amendment 4 (legacy)", note: "text not read (reference C.4, M)"}
@@ -317,7 +317,7 @@ records:
     title: Dutch roll damped to 1/10 amplitude in 7 cycles (13 cycles from 18,000 ft)
     metrics: [dutch_roll.cycles_to_tenth]
     cases:
-      - applies: {altitude_max: "18000 ft"}
+      - applies: {altitude_below: "18000 ft"}
         levels:
           pass: [{metric: dutch_roll.cycles_to_tenth, max: 7}]
       - applies: {altitude_min: "18000 ft"}

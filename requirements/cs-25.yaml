@@ -390,7 +390,7 @@ records:
     title: Dutch roll positively damped with controls free
     metrics: [dutch_roll.zeta]
     levels:
-      pass: [{metric: dutch_roll.zeta, min: 0, scale: 0.02, label: "positively damped"}]
+      pass: [{metric: dutch_roll.zeta, min: 0, strict: true, scale: 0.02, label: "positively damped (a decaying envelope)"}]
     source: {document: CS-25, note: "C.4"}
     verified: false
     verification: "V1: C.4 for the CS text (the FAR twin is V2)"

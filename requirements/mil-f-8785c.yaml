@@ -135,7 +135,7 @@ records:
         levels:
           1: [{metric: cap, min: 0.16, max: 3.6, unit: 1/s^2}, {metric: short_period.wn, min: 0.86, unit: rad/s, label: "floor read off Fig. 3 (+-0.01)"}, {metric: n_alpha, min: 2.7, unit: 1/rad, label: "floor read off Fig. 3 (+-0.02)"}]
           2: [{metric: cap, min: 0.096, max: 10.0, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s}, {metric: n_alpha, min: 1.7, unit: 1/rad, label: "floor read off Fig. 3 (+-0.02)"}]
-          3: [{metric: cap, min: 0.096, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s, label: "note on Fig. 3 for Classes I, II-C, IV"}]
+          3: [{metric: cap, min: 0.096, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, strict: true, unit: rad/s, label: "always greater than 0.6 (note on Fig. 3 for Classes I, II-C, IV)"}]
       - applies: {categories: [C], classes: [II-L, III]}
         source: {document: MIL-F-8785C, figure: "3", page: 16}
         levels:

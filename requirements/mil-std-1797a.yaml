@@ -62,7 +62,7 @@ records:
         levels:
           1: [{metric: cap, min: 0.16, max: 3.6, unit: 1/s^2}, {metric: short_period.wn, min: 0.86, unit: rad/s, label: "floor of 8785C Fig. 3 (read off the figure)"}, {metric: n_alpha, min: 2.7, unit: 1/rad, label: "floor of 8785C Fig. 3 (read off the figure)"}]
           2: [{metric: cap, min: 0.096, max: 10.0, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s}, {metric: n_alpha, min: 1.7, unit: 1/rad, label: "floor of 8785C Fig. 3 (read off the figure)"}]
-          3: [{metric: cap, min: 0.096, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, unit: rad/s, label: "note on 8785C Fig. 3 for Classes I, II-C, IV"}]
+          3: [{metric: cap, min: 0.096, unit: 1/s^2}, {metric: short_period.wn, min: 0.6, strict: true, unit: rad/s, label: "always greater than 0.6 (note on 8785C Fig. 3 for Classes I, II-C, IV)"}]
       - applies: {categories: [C], classes: [II-L, III]}
         levels:
           1: [{metric: cap, min: 0.16, max: 3.6, unit: 1/s^2}, {metric: short_period.wn, min: 0.7, unit: rad/s}, {metric: n_alpha, min: 2.0, unit: 1/rad}]
@@ -244,9 +244,9 @@ records:
     cases:
       - applies: {categories: [A], phases: [CO, GA], classes: [IV]}
         levels:
-          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, 0.4)"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
+          1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.4, (0.0 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
           2: &dr_level2 [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.02, (0.05 + 0.009*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
-          3: &dr_level3 [{metric: dutch_roll.zeta, min: 0.0, scale: 0.02}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
+          3: &dr_level3 [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.0, (0.0 + 0.005*excess)/dutch_roll.wn))", scale: 0.02}, {metric: dutch_roll.wn, min: 0.4, unit: rad/s}]
       - applies: {categories: [A], classes: [I, IV]}
         levels:
           1: [{metric: dutch_roll.zeta, min: "min(zeta_cap, max(0.19, (0.35 + 0.014*excess)/dutch_roll.wn))"}, {metric: dutch_roll.wn, min: 1.0, unit: rad/s}]
@@ -281,7 +281,8 @@ records:
     interpretation: >-
       As for 8785C 3.3.1.1: the required zeta_d is the larger of the minimum zeta_d and (minimum
       zeta_d*wnd + increase)/wnd, capped at 0.7 for Class III. Where no zeta_d*wnd minimum is
-      printed (Level 1 CO/GA Class IV, and Level 3) no |phi/beta| increase is applied.
+      printed (Level 1 CO/GA Class IV, and Level 3) the minimum is taken as 0 and the |phi/beta|
+      increase still applies (8785C gives a Level 3 coefficient, 0.005).
     twin: "MIL-F-8785C 3.3.1.1"
     differences: None known (8785C Table VI copied; not checked against 1797A Appendix A).
     notes: >-

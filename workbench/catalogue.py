@@ -151,6 +151,7 @@ class Condition(_Strict):
     max: Limit | None = None
     unit: str | None = None  # unit of the limit numbers; converted to the metric's unit
     scale: float | None = None  # normaliser of the margin when the limit is zero
+    strict: bool = False  # min < metric < max (the limit itself fails), e.g. "greater than 0.6"
     label: str | None = None
 
     @model_validator(mode="after")
@@ -170,10 +171,15 @@ class Applies(_Strict):
     not_phases: list[str] | None = None
     controller: list[str] | None = None
     engines_min: int | None = None
+    # bounds on the condition: *_min >=, *_max <=, *_above >, *_below <
     altitude_min: str | float | None = None
     altitude_max: str | float | None = None
+    altitude_above: str | float | None = None
+    altitude_below: str | float | None = None
     weight_min: str | float | None = None
     weight_max: str | float | None = None
+    weight_above: str | float | None = None
+    weight_below: str | float | None = None
     speed_ranges: list[Literal["VL", "L", "M", "H"]] | None = None
     requires_mode: str | None = None
     part23_category: list[Literal["normal", "utility", "acrobatic", "commuter"]] | None = None
@@ -203,12 +209,12 @@ class Applies(_Strict):
                 raise ValueError(f"unknown controller {c!r}; use {', '.join(_CONTROLLERS)}")
         return v
 
-    @field_validator("altitude_min", "altitude_max")
+    @field_validator("altitude_min", "altitude_max", "altitude_above", "altitude_below")
     @classmethod
     def _alt(cls, v: Any) -> Any:
         return None if v is None else _quantity(v, "ft")
 
-    @field_validator("weight_min", "weight_max")
+    @field_validator("weight_min", "weight_max", "weight_above", "weight_below")
     @classmethod
     def _weight(cls, v: Any) -> Any:
         return None if v is None else _quantity(v, "lbf")

@@ -84,19 +84,19 @@ def _applies(a: Applies, ctx: Context) -> str | None:
         return f"applies to flight phases {', '.join(a.phases)}; this condition is {ctx.phase}"
     if a.not_phases is not None and ctx.phase in a.not_phases:
         return f"does not apply to flight phase {ctx.phase}"
-    for name, lo, hi, unit in (
-        ("altitude", a.altitude_min, a.altitude_max, "ft"),
-        ("weight", a.weight_min, a.weight_max, "lbf"),
-    ):
-        if lo is None and hi is None:
+    for name, unit in (("altitude", "ft"), ("weight", "lbf")):
+        bounds = [(getattr(a, f"{name}_{k}"), k) for k in ("min", "max", "above", "below")]
+        bounds = [(float(v), k) for v, k in bounds if v is not None]
+        if not bounds:
             continue
         v = getattr(ctx, name)
         if v is None:
             raise _MissingError(_NEEDS[name])
-        if lo is not None and v < float(lo):
-            return f"applies from {name} {float(lo):g} {unit}; this condition is at {v:g} {unit}"
-        if hi is not None and v >= float(hi):
-            return f"applies below {name} {float(hi):g} {unit}; this condition is at {v:g} {unit}"
+        for lim, kind in bounds:
+            inside = {"min": v >= lim, "max": v <= lim, "above": v > lim, "below": v < lim}[kind]
+            if not inside:
+                word = {"min": "from", "max": "up to", "above": "above", "below": "below"}[kind]
+                return f"applies {word} {name} {lim:g} {unit}; this condition is at {v:g} {unit}"
     for name, allowed in (
         ("controller", a.controller),
         ("speed_range", a.speed_ranges),
@@ -205,7 +205,10 @@ def _limit(ev: EvalWithCompoundTypes, lim: float | str | None, factor: float) ->
 def _check(cond: Condition, ev: EvalWithCompoundTypes, value: float) -> dict[str, Any]:
     factor = unit_factor(cond.unit, cond.metric)
     lo, hi = _limit(ev, cond.min, factor), _limit(ev, cond.max, factor)
-    ok = (lo is None or value >= lo) and (hi is None or value <= hi)
+    if cond.strict:
+        ok = (lo is None or value > lo) and (hi is None or value < hi)
+    else:
+        ok = (lo is None or value >= lo) and (hi is None or value <= hi)
     margins = []
     for lim, sign in ((lo, 1.0), (hi, -1.0)):
         if lim is None or math.isinf(lim) or math.isinf(value):
@@ -222,6 +225,8 @@ def _check(cond: Condition, ev: EvalWithCompoundTypes, value: float) -> dict[str
         out["formula"] = formulas
     if cond.label:
         out["label"] = cond.label
+    if cond.strict:
+        out["strict"] = True
     out["satisfied"] = ok
     out["_margin"] = min(margins) if margins else None
     return out

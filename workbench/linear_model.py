@@ -74,6 +74,10 @@ class LinearModel:
     gamma0: float
     source: str  # "aero" | "dimensional/body" | "dimensional/stability"
     assumptions: tuple[str, ...] = field(default=())
+    # stability-axis aerodynamic derivatives for steady manoeuvres (longitudinal only):
+    # Za, Zq, Zde (ft/s^2 per rad, per rad/s, per rad: normal force per unit mass, +down),
+    # Ma, Mq, Mde (rad/s^2 per rad, per rad/s, per rad); no kinematic terms
+    derivatives: dict[str, float] = field(default_factory=dict)
 
     @property
     def theta0(self) -> float:
@@ -180,8 +184,9 @@ def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     )
     B = np.array([[Xde], [Zde], [Mde], [0.0]])
     A, B = _solve(E, A, B)
+    derivs = {"Za": Za, "Zq": Zq, "Zde": Zde, "Ma": Ma, "Mq": Mq, "Mde": Mde}
     return LinearModel(
-        "longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions)
+        "longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions), derivs
     )
 
 
@@ -237,6 +242,18 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     A, B = _solve(E, A, B)
     # [u, w, q, theta] -> [V, alpha, q, theta]: dV = (U0 u + W0 w)/V, dalpha = (U0 w - W0 u)/V^2
     T = np.array([[U0 / V, W0 / V, 0, 0], [-W0 / V**2, U0 / V**2, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]])
+    # normal force (along the stability z axis, z_s = (-s, 0, c) in body axes) and moment per
+    # alpha at constant speed: du = -V s dalpha, dw = V c dalpha
+    s, c = W0 / V, U0 / V
+    X = lambda k: d.get(f"X_{k}", 0.0)  # noqa: E731
+    derivs = {
+        "Za": V * (s * s * X("u") - s * c * X("w") - s * c * d["Z_u"] + c * c * d["Z_w"]),
+        "Zq": -s * X("q") + c * d["Z_q"],
+        "Zde": -s * X("de") + c * d.get("Z_de", 0.0),
+        "Ma": V * (-s * d["M_u"] + c * d["M_w"]),
+        "Mq": d["M_q"],
+        "Mde": d.get("M_de", 0.0),
+    }
     return LinearModel(
         "longitudinal",
         T @ A @ np.linalg.inv(T),
@@ -248,6 +265,7 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
         fc.gamma0,
         f"dimensional/{axes}",
         tuple(assumptions),
+        derivs,
     )
 
 

@@ -46,18 +46,22 @@ class PerG:
 
 
 def per_g(model: LinearModel, turn: bool = False) -> PerG:
-    """Elevator, alpha and pitch rate per g at constant speed (pull-up, or steady turn at 1 g)."""
-    A, B = model.A, model.B[:, 0]
+    """Elevator, alpha and pitch rate per g at constant speed (pull-up, or steady turn at 1 g).
+
+    Normal-force and moment balance with the stability-axis derivatives:
+    ``Za a + Zq q + Zde de = -g dn`` and ``Ma a + Mq q + Mde de = 0``.
+    """
+    d = model.derivatives
     q = (2.0 if turn else 1.0) * G0 / model.V
-    M = np.array([[A[1, 1], B[1]], [A[2, 1], B[2]]])
-    rhs = -q * np.array([A[1, 2], A[2, 2]])
+    M = np.array([[d["Za"], d["Zde"]], [d["Ma"], d["Mde"]]])
+    rhs = np.array([-G0 - d["Zq"] * q, -d["Mq"] * q])
     alpha, delta = np.linalg.solve(M, rhs)
     return PerG(float(delta), float(alpha), q)
 
 
 def _pull_sign(model: LinearModel) -> float:
     """+1 when a trailing-edge-up (negative) elevator pitches nose-up, the usual convention."""
-    return 1.0 if model.B[2, 0] < 0 else -1.0
+    return 1.0 if model.derivatives.get("Mde", model.B[2, 0]) < 0 else -1.0
 
 
 def stick_force(

@@ -140,12 +140,13 @@ def n_alpha(ca: ConditionAnalysis) -> float:
 
 
 def cap(ca: ConditionAnalysis) -> float:
-    sp = _oscillatory(ca, "short_period")
+    """omega_sp^2/(n/alpha); an overdamped short period (two stable real roots) uses its
+    equivalent second-order frequency sqrt(lambda1 lambda2)."""
+    wn = _wn("short_period")(ca)
     na = n_alpha(ca)
     if na <= 0:
         raise _MissingError(f"n/alpha is not positive ({na:.4g} per rad)")
-    assert sp.wn is not None
-    return sp.wn**2 / na
+    return wn**2 / na
 
 
 def dr_zeta_wn(ca: ConditionAnalysis) -> float:
@@ -313,9 +314,12 @@ def metric_unit(name: str) -> str:
     return DECLARED[name]
 
 
-def compute_metrics(ca: ConditionAnalysis) -> dict[str, Metric]:
+def compute_metrics(ca: ConditionAnalysis, cache: dict | None = None) -> dict[str, Metric]:
+    """Every declared metric of one condition. ``cache`` (optional) receives the shared
+    intermediate results (the roll response under "roll", the engine-out trims under "eo")."""
     out: dict[str, Metric] = {}
-    cache: dict = {}
+    cache = {} if cache is None else cache
+
     def modal(fn: Callable[[ConditionAnalysis], float]) -> Callable[[ConditionAnalysis, dict], float]:
         return lambda ca, _cache: fn(ca)
 

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from .analysis import ConditionAnalysis
+from .atmosphere import isa
 from .blocks import Engine, EngineOut, Surface
 from .engine_out import critical_engine, engine_moment, trim, vmc
 from .manoeuvre import KT, per_g, speed_stability_gradient, static_margins, stick_force
@@ -24,7 +25,7 @@ from .roll import RollResponse, roll_response
 
 __all__ = ["PERFORMANCE", "equivalent_airspeed", "RHO0"]
 
-RHO0 = 0.0023768924  # slug/ft^3, ISA sea level
+RHO0 = isa(0.0).rho  # slug/ft^3, ISA sea level
 Fn = Callable[[ConditionAnalysis, dict], float]
 
 
@@ -195,12 +196,13 @@ def _pedal_force(ca: ConditionAnalysis, delta_r: float) -> float:
     raise _MissingError("needs controls.rudder.feel or controls.rudder.hinge (the pedal-force model)")
 
 
-def _vmc_for(kind: str) -> Fn:
-    """Vmc (kt EAS) limited by rudder travel, aileron travel or 150 lbf pedal force, bank allowed."""
+def _vmc_for(kind: str, wings_level: bool = False) -> Fn:
+    """Vmc (kt EAS) limited by rudder travel, aileron travel or 150 lbf pedal force, bank
+    toward the live engine allowed (or wings level)."""
 
     def f(ca: ConditionAnalysis, cache: dict) -> float:
         eo = _engine_out(ca, cache)
-        key = f"vmc_{kind}"
+        key = f"vmc_{kind}_{wings_level}"
         if key not in cache:
             fc, model, engine = ca.condition, eo["model"], eo["engine"]
             if kind == "rudder":
@@ -222,7 +224,8 @@ def _vmc_for(kind: str) -> Fn:
 
             assert limit is not None
             v_low = 0.2 * model.V
-            cache[key] = vmc(fc, model, engine, eo["factor"], eo["bank"], quantity, limit, v_low)
+            bank = 0.0 if wings_level else eo["bank"]
+            cache[key] = vmc(fc, model, engine, eo["factor"], bank, quantity, limit, v_low)
         v = cache[key]
         if v is None:
             raise _MissingError(
@@ -300,6 +303,7 @@ PERFORMANCE: dict[str, tuple[Fn, str]] = {
         for k in ("beta", "delta_a", "delta_r")
     },
     "engine_out.vmc_rudder": (_vmc_for("rudder"), "kt"),
+    "engine_out.vmc_wings_level": (_vmc_for("rudder", wings_level=True), "kt"),
     "engine_out.vmc_aileron": (_vmc_for("aileron"), "kt"),
     "engine_out.vmc_pedal_force": (_vmc_for("pedal"), "kt"),
     "engine_out.vmc": (_vmc, "kt"),

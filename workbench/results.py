@@ -14,12 +14,16 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from . import __version__
 from .aircraft import Aircraft, FlightCondition
 from .analysis import AXES, ConditionAnalysis, analyse
 from .catalogue import Catalogue, load_catalogue
 from .evaluate import Context, evaluate_condition
 from .metrics import Metric, compute_metrics
+from .performance import equivalent_airspeed
+from .roll import RollResponse, speed_range
 
 __all__ = ["results_document", "condition_results", "dumps", "write_json", "SIGNIFICANT", "quantity"]
 
@@ -65,7 +69,14 @@ def _flight_condition(fc: FlightCondition) -> dict[str, Any]:
 def context(ca: ConditionAnalysis, metrics: dict[str, Metric]) -> Context:
     """What the catalogue's applicability and formulas may use, for one condition."""
     ac, fc = ca.aircraft, ca.condition
+    engines = fc.engines or ()
     return Context(
+        controller=fc.controls.controller if fc.controls is not None else None,
+        engines=len(engines) if engines else None,
+        propulsion=("propeller" if any(e.propeller for e in engines) else "jet") if engines else None,
+        n_L=fc.limits.n_limit if fc.limits is not None else None,
+        speed_range=speed_range(ac.klass, equivalent_airspeed(ca), fc.speeds),
+        part23_category=ac.part23_category,
         aircraft_class=ac.klass,
         category=fc.category,
         phase=fc.phase,
@@ -81,7 +92,8 @@ def context(ca: ConditionAnalysis, metrics: dict[str, Metric]) -> Context:
 
 def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None) -> dict[str, Any]:
     fc = ca.condition
-    metrics = compute_metrics(ca)
+    cache: dict = {}
+    metrics = compute_metrics(ca, cache)
     findings = []
     if catalogue is not None:
         findings = evaluate_condition(catalogue, ca.aircraft.basis, context(ca, metrics))
@@ -105,7 +117,40 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
         "warnings": list(fc.warnings),
         "required_level": fc.required_level,
         "metrics": {name: m.as_dict() for name, m in metrics.items()},
+        "roll_response": _roll_history(cache.get("roll")),
+        "engine_out": _engine_out_summary(cache.get("eo")),
         "findings": findings,
+    }
+
+
+def _roll_history(r: RollResponse | Exception | None) -> dict[str, Any] | None:
+    """The full-aileron response, sampled every 0.05 s up to a 90 deg bank (at most 6 s)."""
+    if r is None or isinstance(r, Exception):
+        return None
+    t90 = r.time_to(90.0)
+    t_end = min(6.0, 1.25 * t90) if t90 is not None else 6.0
+    step = max(1, round(0.05 / (r.t[1] - r.t[0])))
+    n = int(np.searchsorted(r.t, t_end)) + 1
+    idx = slice(0, n, step)
+    return {
+        "input": "full aileron step, rudder fixed, from wings level",
+        "aileron": quantity(math.degrees(r.command), "deg"),
+        "t": {"value": [float(x) for x in r.t[idx]], "unit": "s"},
+        "phi": {"value": [math.degrees(float(x)) for x in r.phi[idx]], "unit": "deg"},
+        "p": {"value": [math.degrees(float(x)) for x in r.p[idx]], "unit": "deg/s"},
+        "beta": {"value": [math.degrees(float(x)) for x in r.beta[idx]], "unit": "deg"},
+    }
+
+
+def _engine_out_summary(eo: dict | Exception | None) -> dict[str, Any] | None:
+    if eo is None or isinstance(eo, Exception):
+        return None
+    return {
+        "critical_engine": eo["engine"].id,
+        "bank_toward_live_engine": quantity(math.degrees(eo["bank"]), "deg"),
+        "drag_yaw_factor": eo["factor"],
+        "assumption": "non-dimensional derivatives held while dynamic pressure varies with speed; thrust held"
+        " (or eta*P/V for propeller engines)",
     }
 
 

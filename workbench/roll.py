@@ -56,12 +56,12 @@ class RollResponse:
         t0, t1, a0, a1 = self.t[i - 1], self.t[i], a[i - 1], a[i]
         return float(t0 + (target - a0) * (t1 - t0) / (a1 - a0))
 
-    def roll_rate_ratio(self, window_deg: float = 90.0) -> float:
+    def roll_rate_ratio(self) -> float:
         """MIL-F-8785C 3.3.2.2: roll rate at the first minimum after the first peak, as a
-        percentage of the rate at that peak, within the first ``window_deg`` of bank.
-        100 when the roll rate does not oscillate in that window."""
-        t_end = self.time_to(window_deg)
-        n = len(self.t) if t_end is None else int(np.searchsorted(self.t, t_end)) + 1
+        percentage of the rate at that peak (the command is held at least until the bank
+        has changed 90 deg, so the whole run counts). 100 when the roll rate does not
+        oscillate."""
+        n = len(self.t)
         # the direction of roll the command produces (the aileron sign convention may be either)
         p = self.p[:n] * math.copysign(1.0, float(self.phi[n - 1]) or 1.0)
         dp = np.diff(p)

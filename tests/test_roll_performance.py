@@ -1,0 +1,149 @@
+"""Roll performance against independent solutions: the exact matrix exponential, and the
+single-degree-of-freedom roll approximation."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from conftest import DB
+from scipy.linalg import expm
+from scipy.optimize import brentq
+
+from workbench.aircraft import load_aircraft
+from workbench.analysis import analyse_condition
+from workbench.blocks import Speeds, Surface
+from workbench.roll import KT, roll_response, speed_range
+
+NAVION = load_aircraft(DB / "navion.yaml")
+LAT = analyse_condition(NAVION, NAVION.condition("nominal")).models["lateral"]
+DA = math.radians(21.0)
+
+
+def _phi_exact(model, t: float, amp: float) -> float:
+    """phi(t) for a step of the aileron from rest: the augmented matrix exponential."""
+    n = model.A.shape[0]
+    M = np.zeros((n + 1, n + 1))
+    M[:n, :n] = model.A
+    M[:n, n] = model.B[:, 0] * amp
+    return float(expm(M * t)[3, n])
+
+
+def test_step_response_equals_the_matrix_exponential():
+    r = roll_response(LAT, Surface(max=21))
+    for t in (0.1, 0.5, 1.0, 2.0, 5.0):
+        i = int(round(t / (r.t[1] - r.t[0])))
+        assert r.phi[i] == pytest.approx(_phi_exact(LAT, r.t[i], DA), rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("bank", [30, 60, 90])
+def test_time_to_bank_equals_the_exact_crossing(bank):
+    r = roll_response(LAT, Surface(max=21))
+    exact = brentq(lambda t: abs(_phi_exact(LAT, t, DA)) - math.radians(bank), 1e-6, 10.0, xtol=1e-12)
+    # linear interpolation between 5 ms samples: error below dt^2 phi''/8, far under 1 ms here
+    assert r.time_to(bank) == pytest.approx(exact, abs=2e-4)
+
+
+def _one_dof(Lp: float, Lda: float, amp: float, bank_deg: float) -> float:
+    """phi(t) = (L_da d/L_p)(tau(1 - exp(-t/tau)) - t), tau = -1/L_p; the time to bank."""
+    tau = -1.0 / Lp
+    pss = -Lda * amp / Lp
+
+    def phi(t):
+        return pss * (t - tau * (1 - math.exp(-t / tau)))
+
+    return brentq(lambda t: abs(phi(t)) - math.radians(bank_deg), 1e-6, 20.0, xtol=1e-12)
+
+
+def test_decoupled_model_is_the_one_dof_roll():
+    A = np.zeros((4, 4))
+    A[1, 1] = LAT.A[1, 1]
+    A[3, 1] = 1.0
+    A[0, 0] = A[2, 2] = -1.0  # sideslip and yaw decoupled and stable
+    B = np.zeros((4, 2))
+    B[1, 0] = LAT.B[1, 0]
+    model = dataclasses.replace(LAT, A=A, B=B, alpha0=0.0)
+    r = roll_response(model, Surface(max=21))
+    for bank in (30, 60):
+        assert r.time_to(bank) == pytest.approx(_one_dof(A[1, 1], B[1, 0], DA, bank), abs=2e-4)
+
+
+def test_one_dof_bounds_the_full_model():
+    """The one-DOF roll (same L_p, L_da, no sideslip) is a lower bound on the time to bank of the
+    Navion, whose sideslip retards the roll (dihedral effect with adverse aileron yaw), and is
+    within 5 % at 30 deg, where little sideslip has built up (aircraft-data-2.md section 10 finds
+    1 to 3 % for the Learjet and the Cessna 310 in cruise)."""
+    r = roll_response(LAT, Surface(max=21))
+    for bank in (30, 60, 90):
+        one = _one_dof(LAT.A[1, 1], LAT.B[1, 0], DA, bank)
+        assert r.time_to(bank) >= one
+    one30 = _one_dof(LAT.A[1, 1], LAT.B[1, 0], DA, 30)
+    assert (r.time_to(30) - one30) / one30 < 0.05
+
+
+def test_rate_limit_and_actuator_lag():
+    step = roll_response(LAT, Surface(max=21)).time_to(30)
+    ramp = roll_response(LAT, Surface(max=21, rate_limit=60)).time_to(30)
+    lag = roll_response(LAT, Surface(max=21, actuator=0.1)).time_to(30)
+    # a ramp to full deflection in t_r = 21/60 s delays the response by about t_r/2; a lag by about tau
+    assert ramp - step == pytest.approx(21 / 60 / 2, rel=0.05)
+    assert lag - step == pytest.approx(0.1, rel=0.1)
+
+
+def test_roll_rate_ratio_from_a_dense_independent_response():
+    ca = analyse_condition(load_aircraft(DB / "nt-33a.yaml"), load_aircraft(DB / "nt-33a.yaml").condition("FC1"))
+    lat = ca.models["lateral"]
+    r = roll_response(lat, Surface(max=20))
+    t = np.linspace(0, 15, 30001)
+    s, c = math.sin(lat.alpha0), math.cos(lat.alpha0)
+    n = 4
+    M = np.zeros((n + 1, n + 1))
+    M[:n, :n] = lat.A
+    M[:n, n] = lat.B[:, 0] * math.radians(20)
+    E = expm(M * (t[1] - t[0]))
+    x = np.zeros(n + 1)
+    x[n] = 1.0
+    p = []
+    for _ in t:
+        p.append(c * x[1] - s * x[2])
+        x = E @ x
+    p = np.array(p)
+    k = next(i for i in range(1, len(p) - 1) if p[i] >= p[i - 1] and p[i] > p[i + 1])
+    m = next(i for i in range(k + 1, len(p) - 1) if p[i] <= p[i - 1] and p[i] < p[i + 1])
+    assert r.roll_rate_ratio() == pytest.approx(100 * p[m] / p[k], abs=0.2)
+
+
+SPEEDS = Speeds(Vmin=100 * KT, Vmax=500 * KT, Vo_min=110 * KT, Vo_max=450 * KT)
+
+
+@pytest.mark.parametrize(
+    "klass,v_kt,expected",
+    [
+        # Class IV, Level 1 definitions (3.3.4.1): VL Vo_min <= V < Vmin + 20; L max(Vmin + 20, Vo_min) <= V < 1.4 Vmin;
+        # M 1.4 Vo_min <= V < min(0.7 Vmax, Vo_max); H from there to Vo_max
+        ("IV", 110.01, "VL"),
+        ("IV", 119.9, "VL"),
+        ("IV", 120.01, "L"),
+        ("IV", 139.9, "L"),
+        ("IV", 154.01, "M"),
+        ("IV", 349.9, "M"),
+        ("IV", 350.01, "H"),
+        ("IV", 450, "H"),
+        # 140..154 kt lies in no Level 1 range (1.4 Vmin = 140 < 1.4 Vo_min = 154): Levels 2-3 give M
+        ("IV", 145, "M"),
+        # Class III (3.3.4.2): L V < 1.8 Vmin; M max(1.8 Vmin, Vo_min) <= V < min(0.7 Vmax, Vo_max); H above
+        ("III", 150, "L"),
+        ("III", 180.01, "M"),
+        ("III", 349.9, "M"),
+        ("III", 350.01, "H"),
+        ("I", 200, None),
+    ],
+)
+def test_speed_ranges(klass, v_kt, expected):
+    assert speed_range(klass, v_kt * KT, SPEEDS) == expected
+
+
+def test_speed_range_needs_vmin_and_vmax():
+    assert speed_range("IV", 200 * KT, Speeds(Vmin=100 * KT)) is None
