@@ -276,9 +276,9 @@ class InertiaBlock(_Strict):
 
     @model_validator(mode="after")
     def _physical(self) -> InertiaBlock:
-        if self.Ixx * self.Izz <= self.Ixz**2:
+        if self.Ixx * self.Izz <= self.Ixz * self.Ixz:
             raise ValueError(
-                f"Ixx*Izz ({self.Ixx * self.Izz:.4g}) must exceed Ixz^2 ({self.Ixz**2:.4g}): "
+                f"Ixx*Izz ({self.Ixx * self.Izz:.4g}) must exceed Ixz^2 ({self.Ixz * self.Ixz:.4g}): "
                 "no rigid body has this inertia tensor"
             )
         return self

@@ -503,8 +503,17 @@ def _read(path: Path) -> str:
 
 
 def load_catalogue(folder: Path | None = None) -> Catalogue:
-    """Every ``*.yaml`` in the requirements folder (the shipped one by default)."""
-    folder = folder or data_dir("requirements")
+    """Every ``*.yaml`` in the requirements folder (the shipped one by default).
+
+    Cached per folder and file state (names, sizes, modification times), so repeated calls
+    are cheap and an edited file is read again."""
+    folder = Path(folder or data_dir("requirements")).resolve()
+    state = tuple((p.name, p.stat().st_size, p.stat().st_mtime_ns) for p in sorted(folder.glob("*.yaml")))
+    return _load_catalogue(folder, state)
+
+
+@lru_cache(maxsize=8)
+def _load_catalogue(folder: Path, state: tuple) -> Catalogue:
     documents: dict[str, Document] = {}
     hashes: dict[str, str] = {}
     paths: dict[str, str] = {}

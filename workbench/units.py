@@ -42,9 +42,15 @@ class UnitParseError(ValueError):
     """A value could not be read as a quantity of the expected dimension."""
 
 
+#: no quantity of an aircraft file is this large in internal units (ft, slug, lbf, s)
+MAX_MAGNITUDE = 1e15
+
+
 def _finite(x: float, raw: Any) -> float:
     if not math.isfinite(x):
         raise UnitParseError(f"{raw!r} is not a finite number")
+    if abs(x) > MAX_MAGNITUDE:
+        raise UnitParseError(f"{raw!r} is out of range (magnitude above {MAX_MAGNITUDE:g})")
     return x
 
 
@@ -59,8 +65,11 @@ def to_internal(raw: Any, default_unit: str, internal_unit: str | None = None) -
     if isinstance(raw, bool) or raw is None:
         raise UnitParseError(f"expected a number or a quantity string, got {raw!r}")
     if isinstance(raw, (int, float)):
-        value = _finite(float(raw), raw)
-        return float(Q_(value, default_unit).to(target).magnitude)
+        try:
+            value = _finite(float(raw), raw)
+        except OverflowError:
+            raise UnitParseError(f"{raw!r} is out of range") from None
+        return _finite(float(Q_(value, default_unit).to(target).magnitude), raw)
     if not isinstance(raw, str):
         raise UnitParseError(f"expected a number or a quantity string, got {type(raw).__name__}")
     text = raw.strip()
