@@ -190,6 +190,87 @@ def check_cmd(aircraft: str, json_out: str | None, catalogue_dir: str | None) ->
         click.echo(dumps(doc), nl=False)
 
 
+# -------------------------------------------------------------------- report
+
+
+@cli.command("report")
+@click.argument("aircraft", nargs=-1)
+@click.option("--all", "all_", is_flag=True, help="Every embedded aircraft (and an index.html).")
+@click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Output folder.")
+@click.option("--format", "formats", default="html,pdf", show_default=True, help="Comma-separated: html, pdf.")
+@click.option("--handout", is_flag=True, help="Also a two-page design-review handout (PDF).")
+@click.option("--quiet", "-q", is_flag=True, help="No progress display.")
+@_catalogue_option
+def report_cmd(
+    aircraft: tuple[str, ...], all_: bool, out_dir: str, formats: str, handout: bool, quiet: bool, catalogue_dir: str | None
+) -> None:
+    """Compliance reports (HTML, PDF) of AIRCRAFT (ids or files), or of the whole database."""
+    from pathlib import Path
+
+    from rich.progress import Progress
+
+    from .report import write_index
+
+    fmts = tuple(f.strip() for f in formats.split(",") if f.strip())
+    bad = [f for f in fmts if f not in ("html", "pdf")]
+    if bad or not fmts:
+        raise WorkbenchError(f"--format: choose from html, pdf (got {formats!r})")
+    names = list(aircraft) + (embedded_ids() if all_ else [])
+    if not names:
+        raise WorkbenchError("give one or more aircraft, or --all")
+    cat = _catalogue(catalogue_dir)
+    planes = [resolve_aircraft(n) for n in names]  # every input is read before anything is written
+    out = Path(out_dir)
+    jobs = [(ac.path, catalogue_dir, str(out), fmts, handout) for ac in planes]
+    results: dict[str, tuple[dict, Any]] = {}
+    workers = min(len(jobs), os.cpu_count() or 1, 4)
+    with Progress(disable=quiet, transient=True, console=_console(stderr=True)) as bar:
+        task = bar.add_task("reports", total=len(jobs))
+        if workers > 1:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor, as_completed
+
+            ctx = multiprocessing.get_context("spawn" if sys.platform == "darwin" else "fork")
+            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+                futures = {pool.submit(_report_job, *job): job[0] for job in jobs}
+                for fut in as_completed(futures):
+                    doc, files = fut.result()
+                    results[futures[fut]] = (doc, files)
+                    bar.update(task, advance=1, description=doc["aircraft"])
+        else:
+            for job in jobs:
+                results[job[0]] = _report_job(*job)
+                bar.advance(task)
+    entries = [results[ac.path] for ac in planes]
+    errors = sorted({files.pdf_error for _d, files in entries if files.pdf_error})
+    for e in errors:
+        click.echo(f"warning: {e}", err=True)
+    if len(entries) > 1 or all_:
+        index = write_index(entries, out)
+        if not quiet:
+            click.echo(f"wrote {index}")
+    if not quiet:
+        for doc, files in entries:
+            made = ", ".join(str(p.name) for p in (files.html, files.pdf, files.handout) if p)
+            click.echo(f"{doc['aircraft']}: {made}")
+
+
+def _report_job(path: str, catalogue_dir: str | None, out: str, fmts: tuple[str, ...], handout: bool):
+    """One aircraft's report (a process of its own when several are written)."""
+    from pathlib import Path
+
+    from .aircraft import load_aircraft
+    from .report import write_report
+
+    warnings.showwarning = _show_warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", InputWarning)  # already shown when the inputs were read
+        ac = load_aircraft(path)
+    cat = _catalogue(catalogue_dir)
+    doc = results_document(ac, catalogue=cat)
+    return doc, write_report(doc, cat, Path(out), fmts, handout, input_path=ac.path)
+
+
 # ----------------------------------------------------------------- catalogue
 
 

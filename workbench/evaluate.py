@@ -24,7 +24,7 @@ from simpleeval import EvalWithCompoundTypes, InvalidExpression
 from .catalogue import FUNCTIONS, Applies, Case, Catalogue, Condition, Record, formula_names, unit_factor
 from .metrics import DECLARED, Metric
 
-__all__ = ["Context", "evaluate_record", "evaluate_condition", "applicable_records", "STATUSES"]
+__all__ = ["Context", "evaluate_record", "evaluate_condition", "applicable_records", "limit_curve", "matching_case", "STATUSES"]
 
 STATUSES = ("pass", "fail", "not-evaluated", "not-applicable")
 
@@ -341,3 +341,41 @@ def _min_margin(checks: list[dict[str, Any]]) -> float | None:
 
 def evaluate_condition(catalogue: Catalogue, basis: tuple[str, ...], ctx: Context) -> list[dict[str, Any]]:
     return [evaluate_record(rec, grading, ctx, doc) for rec, doc, grading in applicable_records(catalogue, basis)]
+
+
+def matching_case(rec: Record, ctx: Context) -> Case | None:
+    """The case of ``rec`` that applies to ``ctx`` (None if none, or if data are missing)."""
+    try:
+        if _applies(rec.applies, ctx):
+            return None
+        return next((c for c in rec.all_cases() if _applies(c.applies, ctx) is None), None)
+    except _MissingError:
+        return None
+
+
+def limit_curve(
+    rec: Record, case: Case, level: str, metric: str, bound: str, ctx: Context, vary: str, grid: list[float]
+) -> list[float | None]:
+    """A limit of ``case`` (e.g. the Level 1 minimum of dutch_roll.zeta) evaluated while the
+    metric ``vary`` takes each value of ``grid`` and the other metrics keep ``ctx``'s values:
+    the boundary a chart draws. None where the limit cannot be evaluated."""
+    cond = next((c for c in case.levels.get(level, []) if c.metric == metric), None)
+    if cond is None or getattr(cond, bound) is None:
+        return [None] * len(grid)
+    names, _missing = _namespace(ctx)
+    head, _, tail = vary.partition(".")
+    out: list[float | None] = []
+    factor = unit_factor(cond.unit, cond.metric)
+    for x in grid:
+        n = dict(names)
+        if tail:
+            ns = dict(vars(n.get(head, SimpleNamespace())))
+            ns[tail] = x
+            n[head] = SimpleNamespace(**ns)
+        else:
+            n[head] = x
+        try:
+            out.append(_limit(_evaluator(n, rec), getattr(cond, bound), factor))
+        except (InvalidExpression, ArithmeticError, TypeError, ValueError, AttributeError):
+            out.append(None)
+    return out

@@ -95,8 +95,9 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
     cache: dict = {}
     metrics = compute_metrics(ca, cache)
     findings = []
+    ctx = context(ca, metrics)
     if catalogue is not None:
-        findings = evaluate_condition(catalogue, ca.aircraft.basis, context(ca, metrics))
+        findings = evaluate_condition(catalogue, ca.aircraft.basis, ctx)
     modes: dict[str, Any] = {}
     notes: list[str] = []
     for axis in AXES:
@@ -116,6 +117,15 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
         "assumptions": list(ca.assumptions),
         "warnings": list(fc.warnings),
         "required_level": fc.required_level,
+        "context": {
+            "controller": ctx.controller,
+            "engines": ctx.engines,
+            "propulsion": ctx.propulsion,
+            "n_L": ctx.n_L,
+            "speed_range": ctx.speed_range,
+            "equivalent_airspeed": quantity(equivalent_airspeed(ca), "ft/s"),
+            "part23_category": ctx.part23_category,
+        },
         "metrics": {name: m.as_dict() for name, m in metrics.items()},
         "roll_response": _roll_history(cache.get("roll")),
         "engine_out": _engine_out_summary(cache.get("eo")),
@@ -124,11 +134,10 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
 
 
 def _roll_history(r: RollResponse | Exception | None) -> dict[str, Any] | None:
-    """The full-aileron response, sampled every 0.05 s up to a 90 deg bank (at most 6 s)."""
+    """The full-aileron response, sampled every 0.05 s for 8 s."""
     if r is None or isinstance(r, Exception):
         return None
-    t90 = r.time_to(90.0)
-    t_end = min(6.0, 1.25 * t90) if t90 is not None else 6.0
+    t_end = 8.0
     step = max(1, round(0.05 / (r.t[1] - r.t[0])))
     n = int(np.searchsorted(r.t, t_end)) + 1
     idx = slice(0, n, step)

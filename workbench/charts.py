@@ -1,0 +1,293 @@
+"""Charts of the compliance report (matplotlib figures, embedded as inline SVG).
+
+Every chart draws requirement boundaries from the catalogue record that was evaluated (the
+same numbers, or the same formulas evaluated over the chart's axis) and the aircraft's
+values from the results document; nothing here recomputes a metric. Level regions use
+one colour per Level across the whole report (:data:`LEVEL_COLOURS`). Each boundary line
+carries a ``gid`` naming what it is, so tests can read the plotted numbers back.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator  # noqa: E402
+
+from .catalogue import Case  # noqa: E402
+
+__all__ = [
+    "LEVEL_COLOURS",
+    "to_svg",
+    "cap_chart",
+    "range_chart",
+    "dutch_roll_chart",
+    "roll_history_chart",
+    "pole_map",
+]
+
+LEVEL_COLOURS = {1: "#cfe8cf", 2: "#fff3b0", 3: "#ffd8a8", None: "#f4c7c3"}
+LEVEL_NAMES = {1: "Level 1", 2: "Level 2", 3: "Level 3", None: "worse than Level 3"}
+POINT = {"color": "#1f3a93", "marker": "o", "markersize": 7, "markeredgecolor": "white", "zorder": 5}
+
+plt.rcParams.update(
+    {
+        "svg.fonttype": "none",
+        "font.size": 9,
+        "axes.titlesize": 10,
+        "axes.labelsize": 9,
+        "legend.fontsize": 8,
+        "figure.dpi": 100,
+        "svg.hashsalt": "workbench",  # deterministic ids
+    }
+)
+
+
+def to_svg(fig: Figure, png: bool = False) -> str | tuple[str, str]:
+    """The figure as inline SVG text (and, with ``png``, also as a base64 PNG for print)."""
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
+    text = buf.getvalue()
+    svg = text[text.index("<svg") :]
+    if not png:
+        plt.close(fig)
+        return svg
+    import base64
+
+    raw = io.BytesIO()
+    fig.savefig(raw, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return svg, base64.b64encode(raw.getvalue()).decode("ascii")
+
+
+def _plain_log(axis, ticks: list[float]) -> None:
+    """Log axis with a few plain-number ticks (mathtext tick labels are slow to lay out)."""
+    axis.set_major_locator(FixedLocator(ticks))
+    axis.set_minor_locator(NullLocator())
+    axis.set_major_formatter(FuncFormatter(lambda x, _pos: f"{x:g}"))
+
+
+def _legend_levels(ax, levels=(1, 2, 3, None), below: bool = False) -> None:
+    handles = [Patch(facecolor=LEVEL_COLOURS[lv], edgecolor="#999", label=LEVEL_NAMES[lv]) for lv in levels]
+    handles += ax.get_legend_handles_labels()[0]
+    if below:
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.28), ncol=len(handles), framealpha=0.9, fontsize=7)
+    else:
+        ax.legend(handles=handles, loc="best", framealpha=0.9)
+
+
+def _bounds(case: Case, level: str, metric: str) -> tuple[float | None, float | None]:
+    lo = hi = None
+    for c in case.levels.get(level, []):
+        if c.metric != metric:
+            continue
+        if isinstance(c.min, float):
+            lo = c.min if lo is None else max(lo, c.min)
+        if isinstance(c.max, float):
+            hi = c.max if hi is None else min(hi, c.max)
+    return lo, hi
+
+
+# --------------------------------------------------------------------------- CAP
+
+
+def cap_chart(case: Case, points: list[tuple[float, float, str]], title: str) -> Figure:
+    """omega_sp against n/alpha (log-log) with the CAP lines and floors of ``case`` per Level.
+
+    ``points``: (n_alpha [g/rad], omega_sp [rad/s], label).
+    """
+    fig, ax = plt.subplots(figsize=(5.6, 4.2))
+    na = np.logspace(0, 2, 60)  # 1 .. 100 g/rad (boundaries are straight in log-log)
+    y_lo, y_hi = 0.1, 100.0
+    # shade from the outside in: worse than Level 3, then 3, 2, 1
+    ax.fill_between(na, y_lo, y_hi, color=LEVEL_COLOURS[None], lw=0)
+    labelled: set[float] = set()
+    for level in ("3", "2", "1"):
+        cmin, cmax = _bounds(case, level, "cap")
+        wmin, _ = _bounds(case, level, "short_period.wn")
+        nmin, _ = _bounds(case, level, "n_alpha")
+        lower = np.sqrt((cmin or 0.0) * na)
+        if wmin is not None:
+            lower = np.maximum(lower, wmin)
+        upper = np.sqrt(cmax * na) if cmax is not None else np.full_like(na, y_hi)
+        mask = na >= (nmin or 0.0)
+        ax.fill_between(na, np.maximum(lower, y_lo), upper, where=mask & (upper > lower), color=LEVEL_COLOURS[int(level)], lw=0)
+        style = {"color": "#555", "lw": 0.9}
+        for value, ls, kind in ((cmin, "--", "min"), (cmax, "-", "max")):
+            if not value:
+                continue
+            ax.plot(na, np.sqrt(value * na), ls=ls, gid=f"L{level}-cap-{kind}={value:g}", **style)
+            if value not in labelled:
+                labelled.add(value)
+                ax.annotate(f"{value:g}", (na[-1], math.sqrt(value * na[-1])), fontsize=7, ha="left", va="center")
+        if wmin is not None:
+            ax.plot([max(nmin or 1.0, 1.0), 100], [wmin, wmin], ls=":", gid=f"L{level}-wsp-min={wmin:g}", **style)
+        if nmin is not None:
+            ax.plot([nmin, nmin], [max(wmin or y_lo, y_lo), math.sqrt((cmax or 1e9) * nmin)], ls=":", gid=f"L{level}-nalpha-min={nmin:g}", **style)
+    for n_alpha, wsp, label in points:
+        ax.plot([n_alpha], [wsp], ls="none", label=label, **POINT)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(1, 100)
+    ax.set_ylim(0.1, 100)
+    _plain_log(ax.xaxis, [1, 2, 5, 10, 20, 50, 100])
+    _plain_log(ax.yaxis, [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100])
+    ax.set_xlabel("n/α  [g/rad]")
+    ax.set_ylabel("ω_sp  [rad/s]")
+    ax.set_title(title)
+    ax.grid(True, which="major", color="#ddd", lw=0.5)
+    ax.text(1.05, 70, "lines: CAP = ω_sp²/(n/α) [1/s²]", fontsize=7, color="#444")
+    _legend_levels(ax)
+    return fig
+
+
+# --------------------------------------------------------------------- 1-D ranges
+
+
+def range_chart(
+    rows: list[dict[str, Any]],
+    title: str,
+    xlabel: str,
+    log: bool = False,
+) -> Figure:
+    """Horizontal Level bands per row: ``{"label", "case", "metric", "value", "x_max"}``.
+
+    Bands come from the case's numeric limits per Level (min/max on the row's metric).
+    """
+    fig, ax = plt.subplots(figsize=(5.6, 1.1 + 0.5 * len(rows)))
+    for i, row in enumerate(rows):
+        case: Case = row["case"]
+        metric = row["metric"]
+        x_max = row["x_max"]
+        x_min = 1e-3 if log else 0.0
+        ax.barh(i, x_max - x_min, left=x_min, height=0.6, color=LEVEL_COLOURS[None], lw=0)
+        for level in ("3", "2", "1"):
+            if level not in case.levels:
+                continue
+            lo, hi = _bounds(case, level, metric)
+            a = lo if lo is not None else x_min
+            b = hi if hi is not None else x_max
+            if math.isinf(a):
+                continue
+            b = min(b, x_max)
+            ax.barh(i, b - a, left=a, height=0.6, color=LEVEL_COLOURS[int(level)], lw=0)
+            for v, kind in ((lo, "min"), (hi, "max")):
+                if v is not None and not math.isinf(v) and v <= x_max:
+                    ax.plot([v, v], [i - 0.3, i + 0.3], color="#555", lw=0.9, gid=f"{row['label']}-L{level}-{kind}={v:g}")
+        value = row["value"]
+        if value is None or (isinstance(value, float) and math.isinf(value)):
+            ax.annotate("∞ →", (x_max, i), ha="right", va="center", fontsize=8, color=POINT["color"])
+        else:
+            ax.plot([min(value, x_max)], [i], ls="none", **POINT)
+            ax.annotate(f" {value:.3g}", (min(value, x_max), i), va="bottom", fontsize=7, color=POINT["color"])
+    ax.set_yticks(range(len(rows)), [r["label"] for r in rows])
+    ax.set_ylim(-0.6, len(rows) - 0.4)
+    if log:
+        ax.set_xscale("log")
+        _plain_log(ax.xaxis, [0.01, 0.1, 1, 10, 100, 1000])
+    ax.set_xlabel(xlabel)
+    ax.set_title(title)
+    ax.grid(True, axis="x", color="#ddd", lw=0.5)
+    _legend_levels(ax, below=True)
+    return fig
+
+
+# ----------------------------------------------------------------- Dutch roll plane
+
+
+def dutch_roll_chart(
+    curves: dict[int, tuple[np.ndarray, np.ndarray, float | None]],
+    point: tuple[float, float],
+    phi_beta: float | None,
+    title: str,
+) -> Figure:
+    """zeta_d against omega_nd with the Level regions: per Level, the minimum zeta_d as a
+    function of omega_nd (``curves[level] = (wn, zeta_min(wn), wn_min)``), as the record's
+    formulas give it at the aircraft's |phi/beta|."""
+    fig, ax = plt.subplots(figsize=(5.6, 4.2))
+    top = 1.0
+    wn_all = next(iter(curves.values()))[0] if curves else np.linspace(0.05, 4, 100)
+    ax.fill_between(wn_all, -0.1, top, color=LEVEL_COLOURS[None], lw=0)
+    for level in (3, 2, 1):
+        if level not in curves:
+            continue
+        wn, zmin, wmin = curves[level]
+        mask = wn >= (wmin or 0.0)
+        ax.fill_between(wn, np.clip(zmin, -0.1, top), top, where=mask, color=LEVEL_COLOURS[level], lw=0)
+        ax.plot(wn[mask], np.clip(zmin[mask], -0.1, top), color="#555", lw=0.9, gid=f"L{level}-zeta-min")
+        if wmin is not None:
+            ax.axvline(wmin, color="#555", lw=0.9, ls=":", gid=f"L{level}-wn-min={wmin:g}")
+    ax.plot([point[0]], [point[1]], ls="none", label="this condition", **POINT)
+    ax.set_xlim(wn_all[0], wn_all[-1])
+    ax.set_ylim(-0.1, top)
+    ax.set_xlabel("ω_nd  [rad/s]")
+    ax.set_ylabel("ζ_d")
+    ax.set_title(title)
+    if phi_beta is not None:
+        ax.text(0.45, 0.93, f"boundaries at |φ/β| = {phi_beta:.3g}", fontsize=7, color="#444", transform=ax.transAxes)
+    ax.grid(True, color="#ddd", lw=0.5)
+    _legend_levels(ax)
+    return fig
+
+
+# ----------------------------------------------------------------- roll response
+
+
+def roll_history_chart(history: dict[str, Any], marks: list[tuple[float, float, int | None]], title: str) -> Figure:
+    """Bank angle after full aileron, with the required (time, bank) per Level marked."""
+    fig, ax = plt.subplots(figsize=(5.6, 3.4))
+    t = history["t"]["value"]
+    phi = [abs(x) for x in history["phi"]["value"]]
+    ax.plot(t, phi, color=POINT["color"], lw=1.6, label="|φ| (linear model)")
+    for time, bank, level in marks:
+        ax.plot([time], [bank], marker="v", ls="none", color="#555", markerfacecolor=LEVEL_COLOURS[level], markersize=9, gid=f"L{level}-t={time:g}-phi={bank:g}")
+        ax.annotate(f"L{level}: {bank:g}° in {time:g} s", (time, bank), xytext=(4, 4), textcoords="offset points", fontsize=7)
+    ax.set_xlabel("time  [s]")
+    ax.set_ylabel("bank angle change  [deg]")
+    ax.set_title(title)
+    t_end = max([t[-1] if not marks else min(t[-1], 1.3 * max(m[0] for m in marks))] + [1.0])
+    ax.set_xlim(0, t_end)
+    shown = [p for ti, p in zip(t, phi) if ti <= t_end]
+    ax.set_ylim(0, max(max(shown), max((b for _, b, _ in marks), default=0)) * 1.15 or 1)
+    ax.grid(True, color="#ddd", lw=0.5)
+    ax.legend(loc="lower right")
+    return fig
+
+
+# ------------------------------------------------------------------------ poles
+
+
+def pole_map(modes: dict[str, dict[str, Any]], title: str) -> Figure:
+    """s-plane poles of the identified modes, with lines of constant damping."""
+    fig, ax = plt.subplots(figsize=(5.6, 3.8))
+    pts = [(e[0], e[1], name) for name, m in modes.items() for e in m["eigenvalues"]]
+    xs = [p[0] for p in pts] or [0.0]
+    ys = [abs(p[1]) for p in pts] or [1.0]
+    r = max(max(abs(x) for x in xs), max(ys), 0.5) * 1.15
+    for z in (0.1, 0.2, 0.35, 0.5, 0.7):
+        th = math.acos(z)
+        ax.plot([0, -r * z], [0, r * math.sin(th)], color="#ccc", lw=0.7)
+        ax.plot([0, -r * z], [0, -r * math.sin(th)], color="#ccc", lw=0.7)
+        ax.annotate(f"ζ={z:g}", (-r * z, r * math.sin(th)), fontsize=6, color="#888")
+    markers = {"short_period": "o", "phugoid": "s", "dutch_roll": "D", "roll": ">", "spiral": "<", "roll_spiral": "h"}
+    for name in modes:
+        xy = [(p[0], p[1]) for p in pts if p[2] == name]
+        ax.plot([p[0] for p in xy], [p[1] for p in xy], ls="none", marker=markers.get(name, "x"), label=name.replace("_", " "), markersize=6)
+    ax.axvline(0, color="#999", lw=0.8)
+    ax.axhline(0, color="#999", lw=0.8)
+    ax.set_xlabel("real part  [1/s]")
+    ax.set_ylabel("imaginary part  [rad/s]")
+    ax.set_title(title)
+    ax.set_xlim(-r, max(0.1 * r, max(xs) * 1.2))
+    ax.set_ylim(-r, r)
+    ax.legend(loc="upper left", fontsize=7)
+    ax.grid(True, color="#eee", lw=0.5)
+    return fig

@@ -1,0 +1,507 @@
+"""Rendering: results documents -> HTML and PDF compliance reports, handouts and an index.
+
+The renderer reads the results document (the public contract) and the catalogue (for the
+requirement boundaries the charts draw); it never recomputes a metric. Jinja2 templates
+and CSS live in ``templates/`` with autoescaping on everywhere, so text from an input
+file (an aircraft called ``<script>``) shows as text. PDFs are printed from the same HTML
+by WeasyPrint; when its system libraries are missing the HTML is still written and the
+message names the packages to install.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import jinja2
+import numpy as np
+
+from . import __version__
+from . import charts
+from .catalogue import Catalogue, Record
+from .database import data_dir
+from .errors import WorkbenchError
+from .evaluate import Context, limit_curve, matching_case
+from .metrics import DECLARED, Metric
+
+__all__ = ["render_html", "render_pdf", "write_report", "write_index", "ReportFiles", "report_date", "PdfUnavailable"]
+
+STATUS_ORDER = {"fail": 0, "not-evaluated": 1, "pass": 2, "not-applicable": 3}
+
+
+class PdfUnavailable(WorkbenchError):
+    """WeasyPrint (or its system libraries) cannot be loaded."""
+
+
+def report_date() -> str:
+    """Today, or SOURCE_DATE_EPOCH when set (reproducible builds)."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    when = _dt.datetime.fromtimestamp(int(epoch), _dt.UTC) if epoch else _dt.datetime.now(_dt.UTC)
+    return when.strftime("%Y-%m-%d")
+
+
+def _env() -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(data_dir("templates"))),
+        autoescape=True,  # everywhere, whatever the template's extension
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
+    env.filters["num"] = _num
+    env.filters["level"] = _level_text
+    return env
+
+
+def _num(x: Any, digits: int = 4) -> str:
+    if x is None:
+        return "–"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
+    if isinstance(x, (int, float)):
+        if isinstance(x, float) and not math.isfinite(x):
+            return "∞"
+        return f"{x:.{digits}g}"
+    return str(x)
+
+
+def _level_text(level: Any) -> str:
+    return "worse than 3" if level is None else str(level)
+
+
+# --------------------------------------------------------------------- context
+
+
+def _context(doc: dict[str, Any], cond: dict[str, Any]) -> Context:
+    """The evaluation context of a condition, rebuilt from the results document."""
+    metrics = {}
+    for name, m in cond["metrics"].items():
+        metrics[name] = Metric(m["value"], m["unit"], m.get("reason") or m.get("note"), bool(m.get("infinite")))
+    ctx = cond.get("context", {})
+    fc = cond["flight_condition"]
+    return Context(
+        aircraft_class=doc["class"],
+        category=fc["category"],
+        phase=fc["phase"],
+        metrics=metrics,
+        altitude=fc["altitude"]["value"],
+        weight=fc["weight"]["value"],
+        required_level=cond.get("required_level", 1),
+        modes=frozenset(cond["modes"]),
+        controller=ctx.get("controller"),
+        engines=ctx.get("engines"),
+        n_L=ctx.get("n_L"),
+        speed_range=ctx.get("speed_range"),
+        part23_category=ctx.get("part23_category"),
+        propulsion=ctx.get("propulsion"),
+    )
+
+
+def _finding(cond: dict[str, Any], rid: str) -> dict[str, Any] | None:
+    return next((f for f in cond["findings"] if f["requirement"] == rid), None)
+
+
+def _first_record(cat: Catalogue, ids: tuple[str, ...]) -> Record | None:
+    for rid in ids:
+        try:
+            return cat.record(rid)
+        except WorkbenchError:
+            continue
+    return None
+
+
+# ----------------------------------------------------------------------- charts
+
+
+@dataclass
+class Chart:
+    title: str
+    svg: str
+    caption: str
+    png: str = ""  # base64, for the printed (PDF) version
+
+
+def _chart(title: str, fig, caption: str, png: bool) -> Chart:
+    """A chart as inline SVG, plus a PNG when it will also be printed (WeasyPrint lays
+    out PNGs much faster than SVGs)."""
+    if png:
+        svg, data = charts.to_svg(fig, png=True)  # type: ignore[misc]
+        return Chart(title, svg, caption, data)
+    return Chart(title, charts.to_svg(fig), caption)  # type: ignore[arg-type]
+
+
+def _cap(cat: Catalogue, doc: dict, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
+    f = _finding(cond, "MIL-F-8785C 3.2.2.1.1")
+    m = cond["metrics"]
+    if f is None or f["status"] not in ("pass", "fail") or m["n_alpha"]["value"] is None:
+        return None
+    rec = cat.record("MIL-F-8785C 3.2.2.1.1")
+    case = matching_case(rec, ctx)
+    if case is None:
+        return None
+    fig = charts.cap_chart(case, [(m["n_alpha"]["value"], m["short_period.wn"]["value"], cond["id"])], f"Short period, Category {ctx.category}, Class {ctx.aircraft_class}")
+    return _chart("Short-period frequency and CAP", fig, f"MIL-F-8785C 3.2.2.1.1 (Figures 1-3): ω_sp = {_num(m['short_period.wn']['value'])} rad/s, n/α = {_num(m['n_alpha']['value'])} g/rad, CAP = {_num(m['cap']['value'])} 1/s² — {_verdict(f)}.", png)
+
+
+def _verdict(f: dict) -> str:
+    if f["grading"] == "pass-fail":
+        return f["status"]
+    return f"Level {_level_text(f['level'])} (required {f['required_level']}), {f['status']}"
+
+
+def _damping(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
+    rows = []
+    for rid, metric, label, xmax in (
+        ("MIL-F-8785C 3.2.2.1.2", "short_period.zeta", "ζ_sp", 2.2),
+    ):
+        f = _finding(cond, rid)
+        if f is None or f["status"] not in ("pass", "fail"):
+            continue
+        case = matching_case(cat.record(rid), ctx)
+        if case is None:
+            continue
+        rows.append({"label": label, "case": case, "metric": metric, "value": cond["metrics"][metric]["value"], "x_max": xmax})
+    if not rows:
+        return None
+    fig = charts.range_chart(rows, "Short-period damping (Table IV)", "damping ratio  [-]")
+    return _chart("Short-period damping", fig, "MIL-F-8785C 3.2.2.1.2, Table IV: Level bands and the condition's ζ_sp.", png)
+
+
+def _times(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
+    rows = []
+    for rid, metric, label in (
+        ("MIL-F-8785C 3.3.1.2", "roll.tau", "roll τ_R"),
+        ("MIL-F-8785C 3.3.1.3", "spiral.time_to_double", "spiral T2"),
+        ("MIL-F-8785C 3.2.1.2", "phugoid.time_to_double", "phugoid T2"),
+    ):
+        f = _finding(cond, rid)
+        if f is None or f["status"] not in ("pass", "fail"):
+            continue
+        case = matching_case(cat.record(rid), ctx)
+        m = cond["metrics"][metric]
+        if case is None or not (m["value"] is not None or m.get("infinite")):
+            continue
+        value = math.inf if m["value"] is None else m["value"]
+        rows.append({"label": label, "case": case, "metric": metric, "value": value, "x_max": 1000.0})
+    if not rows:
+        return None
+    fig = charts.range_chart(rows, "Roll mode and times to double (Tables VII, VIII; 3.2.1.2)", "time  [s]  (log scale)", log=True)
+    return _chart("Roll-mode time constant and times to double", fig, "MIL-F-8785C Table VII (τ_R, maximum), Table VIII (spiral time to double, minimum) and 3.2.1.2 Level 3 (phugoid time to double, minimum); ∞ marks a convergent mode.", png)
+
+
+def _dutch_roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
+    rid = "MIL-F-8785C 3.3.1.1"
+    f = _finding(cond, rid)
+    m = cond["metrics"]
+    if f is None or f["status"] not in ("pass", "fail"):
+        return None
+    rec = cat.record(rid)
+    case = matching_case(rec, ctx)
+    if case is None:
+        return None
+    grid = list(np.linspace(0.05, max(4.0, 1.3 * m["dutch_roll.wn"]["value"]), 120))
+    curves = {}
+    for level in ("1", "2", "3"):
+        zmin = limit_curve(rec, case, level, "dutch_roll.zeta", "min", ctx, "dutch_roll.wn", grid)
+        wmin = next((c.min for c in case.levels[level] if c.metric == "dutch_roll.wn" and isinstance(c.min, float)), None)
+        curves[int(level)] = (np.array(grid), np.array([np.nan if z is None else z for z in zmin]), wmin)
+    fig = charts.dutch_roll_chart(curves, (m["dutch_roll.wn"]["value"], m["dutch_roll.zeta"]["value"]), m["dutch_roll.phi_beta"]["value"], f"Dutch roll, Category {ctx.category}, Class {ctx.aircraft_class}")
+    return _chart("Dutch roll", fig, f"MIL-F-8785C 3.3.1.1, Table VI with the ζ_d·ω_nd minimum and the |φ/β| increase at this condition's |φ/β|: {_verdict(f)}.", png)
+
+
+def _roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
+    hist = cond.get("roll_response")
+    if not hist:
+        return None
+    marks = []
+    for f in cond["findings"]:
+        if f["status"] not in ("pass", "fail") or not str(f["metric"] or "").startswith("roll_performance.time_to_bank_"):
+            continue
+        for level, conds in f["limits"].items():
+            for c in conds:
+                if c["metric"].startswith("roll_performance.time_to_bank_") and c.get("max") is not None:
+                    bank = float(c["metric"].rsplit("_", 1)[1])
+                    marks.append((c["max"], bank, None if level == "pass" else int(level)))
+        break
+    fig = charts.roll_history_chart(hist, sorted(set(marks)), f"Full aileron ({_num(hist['aileron']['value'], 3)} deg), rudder fixed")
+    return _chart("Roll performance", fig, "Bank angle after an abrupt full roll-control input from wings level (linear model); triangles: the time allowed per Level for the bank change the applicable table requires.", png)
+
+
+def _poles(cond: dict, png: bool = False) -> Chart | None:
+    if not cond["modes"]:
+        return None
+    fig = charts.pole_map(cond["modes"], "Poles of the identified modes")
+    return _chart("Pole map", fig, "Eigenvalues of the longitudinal and lateral-directional models; grey lines of constant damping ratio.", png)
+
+
+def condition_charts(cat: Catalogue, doc: dict, cond: dict, png: bool = False) -> list[Chart]:
+    ctx = _context(doc, cond)
+    out = [
+        _cap(cat, doc, cond, ctx, png),
+        _damping(cat, cond, ctx, png),
+        _dutch_roll(cat, cond, ctx, png),
+        _times(cat, cond, ctx, png),
+        _roll(cat, cond, ctx, png),
+        _poles(cond, png),
+    ]
+    return [c for c in out if c is not None]
+
+
+# -------------------------------------------------------------------- view model
+
+
+def _limits_text(f: dict) -> str:
+    parts = []
+    for level, conds in f["limits"].items():
+        bits = []
+        for c in conds:
+            lo, hi = c.get("min"), c.get("max")
+            name = c["metric"].split(".")[-1] if len(conds) > 1 else ""
+            op_lo, op_hi = (">", "<") if c.get("strict") else ("≥", "≤")
+            if lo is not None and hi is not None:
+                bits.append(f"{name} {_num(lo)}–{_num(hi)}".strip())
+            elif lo is not None:
+                bits.append(f"{name} {op_lo} {_num(lo)}".strip())
+            elif hi is not None:
+                bits.append(f"{name} {op_hi} {_num(hi)}".strip())
+            elif "min" in c or "max" in c:
+                bits.append(f"{name} {'≥' if 'min' in c else '≤'} ∞".strip())
+        parts.append(("pass" if level == "pass" else f"L{level}") + ": " + ", ".join(bits))
+    return "; ".join(parts)
+
+
+def _cell(f: dict | None) -> dict[str, str]:
+    if f is None:
+        return {"cls": "none", "text": ""}
+    s = f["status"]
+    if s == "not-applicable":
+        return {"cls": "na", "text": "n/a"}
+    if s == "not-evaluated":
+        return {"cls": "ne", "text": "n/e"}
+    if f["grading"] == "pass-fail":
+        return {"cls": "pass" if s == "pass" else "fail", "text": "pass" if s == "pass" else "FAIL"}
+    lv = f["level"]
+    cls = f"l{lv}" if lv is not None else "l4"
+    text = str(lv) if lv is not None else ">3"
+    return {"cls": cls + (" failed" if s == "fail" else ""), "text": text + ("✗" if s == "fail" else "")}
+
+
+def _cause(reason: str | None) -> str:
+    """The cause of a not-evaluated finding, without the per-record detail: qualitative
+    records are one group; 'metric: needs X' groups by X."""
+    if not reason:
+        return "no reason given"
+    if reason.startswith("qualitative requirement"):
+        return "qualitative requirement: no number to check (the record's notes give the rule)"
+    causes = []
+    for part in reason.split("; "):
+        head, sep, tail = part.partition(": ")
+        causes.append(tail if sep and (head in DECLARED or head in ("n_L", "altitude", "weight")) else part)
+    return "; ".join(dict.fromkeys(causes))
+
+
+def _groups(findings) -> list[tuple[str, list[str]]]:
+    """Not-evaluated findings grouped by cause (in first-seen order)."""
+    groups: dict[str, list[str]] = {}
+    for f in findings:
+        groups.setdefault(_cause(f["reason"]), []).append(f["requirement"] + ("" if f["verified"] else " ⚠"))
+    return list(groups.items())
+
+
+def _severity(f: dict) -> tuple:
+    lv = f["level"]
+    worst = 4 if lv is None else lv
+    return (STATUS_ORDER[f["status"]], -worst, f["margin"] if f["margin"] is not None else 0.0)
+
+
+@dataclass
+class View:
+    doc: dict[str, Any]
+    date: str
+    input_path: str
+    conditions: list[dict[str, Any]] = field(default_factory=list)
+    requirements: list[dict[str, Any]] = field(default_factory=list)
+    matrix: list[dict[str, Any]] = field(default_factory=list)
+    counts: dict[str, int] = field(default_factory=dict)
+    by_document: list[dict[str, Any]] = field(default_factory=list)
+    level_counts: dict[str, int] = field(default_factory=dict)
+    worst: list[dict[str, Any]] = field(default_factory=list)
+    missing: list[tuple[str, int]] = field(default_factory=list)
+    missing_groups: list[tuple[str, list[tuple[str, list[str]]]]] = field(default_factory=list)
+    inapplicable: list[tuple[str, str, list[str]]] = field(default_factory=list)
+    estimated: bool = False
+    unverified: int = 0
+
+
+def build_view(doc: dict[str, Any], cat: Catalogue, input_path: str = "", with_charts: bool = True, png: bool = False) -> View:
+    v = View(doc=doc, date=report_date(), input_path=input_path)
+    req_order: dict[str, dict[str, Any]] = {}
+    for cond in doc["conditions"]:
+        for f in cond["findings"]:
+            req_order.setdefault(f["requirement"], {"id": f["requirement"], "title": f["title"], "document": f["document"], "verified": f["verified"]})
+    v.requirements = list(req_order.values())
+    all_findings = [(c, f) for c in doc["conditions"] for f in c["findings"]]
+    for _c, f in all_findings:
+        v.counts[f["status"]] = v.counts.get(f["status"], 0) + 1
+        if f["status"] in ("pass", "fail") and f["grading"] == "levels":
+            key = _level_text(f["level"])
+            v.level_counts[key] = v.level_counts.get(key, 0) + 1
+    docs: dict[str, dict[str, int]] = {}
+    for _c, f in all_findings:
+        d = docs.setdefault(f["document"], {})
+        d[f["status"]] = d.get(f["status"], 0) + 1
+    v.by_document = [{"document": k, **vals} for k, vals in docs.items()]
+    ranked = sorted((x for x in all_findings if x[1]["status"] == "fail"), key=lambda cf: _severity(cf[1]))
+    v.worst = [{"condition": c["id"], **f, "limits_text": _limits_text(f)} for c, f in ranked[:10]]
+    reasons: dict[str, int] = {}
+    for _c, f in all_findings:
+        if f["status"] == "not-evaluated":
+            key = _cause(f.get("reason"))
+            reasons[key] = reasons.get(key, 0) + 1
+    v.missing = sorted(reasons.items(), key=lambda kv: (-kv[1], kv[0]))
+    groups: dict[str, dict[str, list[str]]] = {}
+    na: dict[str, tuple[str, list[str]]] = {}
+    for c, f in all_findings:
+        rid = f["requirement"] + ("" if f["verified"] else " ⚠")
+        if f["status"] == "not-evaluated":
+            groups.setdefault(_cause(f.get("reason")), {}).setdefault(rid, []).append(c["id"])
+        elif f["status"] == "not-applicable":
+            na.setdefault(rid, (f["reason"] or "", []))[1].append(c["id"])
+    v.missing_groups = [(cause, list(reqs.items())) for cause, reqs in sorted(groups.items(), key=lambda kv: -sum(len(x) for x in kv[1].values()))]
+    v.inapplicable = [(rid, reason, conds) for rid, (reason, conds) in na.items()]
+    v.estimated = any(c["estimated_inputs"] for c in doc["conditions"])
+    v.unverified = sum(1 for r in v.requirements if not r["verified"])
+    for req in v.requirements:
+        v.matrix.append({**req, "cells": [_cell(_finding(c, req["id"])) for c in doc["conditions"]]})
+    for cond in doc["conditions"]:
+        findings = sorted(cond["findings"], key=lambda f: (STATUS_ORDER[f["status"]], f["document"], f["requirement"]))
+        v.conditions.append(
+            {
+                **cond,
+                "fc_rows": [(k.replace("_", " "), q["value"], q["unit"]) for k, q in cond["flight_condition"].items() if isinstance(q, dict)],
+                "mode_rows": [(name.replace("_", " "), m) for name, m in cond["modes"].items()],
+                "findings_view": [{**f, "limits_text": _limits_text(f), "cell": _cell(f)} for f in findings],
+                "unevaluated_groups": _groups(f for f in findings if f["status"] == "not-evaluated"),
+                "charts": condition_charts(cat, doc, cond, png) if with_charts else [],
+            }
+        )
+    return v
+
+
+# ------------------------------------------------------------------- rendering
+
+
+def render_html(view: View, template: str = "report.html.j2", print_mode: bool = False) -> str:
+    """The report as one self-contained HTML file (charts inline SVG); ``print_mode`` gives
+    the same document with the charts as PNG, which WeasyPrint lays out much faster."""
+    css = (data_dir("templates") / "report.css").read_text()
+    return _env().get_template(template).render(v=view, css=css, version=__version__, declared=DECLARED, print_mode=print_mode)
+
+
+def render_pdf(html: str, path: Path) -> None:
+    try:
+        import weasyprint
+    except (ImportError, OSError) as exc:
+        raise PdfUnavailable(
+            "PDF not written: WeasyPrint cannot load its system libraries "
+            f"({exc.__class__.__name__}: {str(exc).splitlines()[0][:120]}). Install Pango, e.g. "
+            "`apt-get install libpango-1.0-0 libpangoft2-1.0-0` (Debian/Ubuntu) or `brew install pango`; "
+            "the HTML report was written."
+        ) from None
+    tmp = path.with_suffix(".pdf.tmp")
+    weasyprint.HTML(string=html, base_url=str(path.parent)).write_pdf(str(tmp))
+    os.replace(tmp, path)
+
+
+@dataclass
+class ReportFiles:
+    aircraft: str
+    html: Path | None
+    pdf: Path | None
+    handout: Path | None
+    summary: dict[str, Any]
+    pdf_error: str | None = None
+
+
+def _write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def write_report(doc: dict, cat: Catalogue, out: Path, formats: tuple[str, ...], handout: bool, input_path: str = "") -> ReportFiles:
+    out.mkdir(parents=True, exist_ok=True)
+    view = build_view(doc, cat, input_path, png="pdf" in formats or handout)
+    stem = doc["aircraft"]
+    html = render_html(view)
+    files = ReportFiles(stem, None, None, None, summary_line(view))
+    if "html" in formats:
+        files.html = out / f"{stem}.html"
+        _write_text(files.html, html)
+    try:
+        if "pdf" in formats:
+            files.pdf = out / f"{stem}.pdf"
+            render_pdf(render_html(view, print_mode=True), files.pdf)
+        if handout:
+            hv = build_view(doc, cat, input_path, with_charts=False)
+            hv.worst = view.worst[:5]
+            worst_charts = _worst_charts(view)
+            css = (data_dir("templates") / "report.css").read_text()
+            text = _env().get_template("handout.html.j2").render(
+                v=hv, css=css, version=__version__, worst_charts=worst_charts, print_mode=True
+            )
+            files.handout = out / f"{stem}-handout.pdf"
+            render_pdf(text, files.handout)
+    except PdfUnavailable as exc:
+        files.pdf = files.handout = None
+        files.pdf_error = str(exc)
+    return files
+
+
+def _worst_charts(view: View) -> list[Chart]:
+    """The chart that shows each of the five worst findings, once each."""
+    want = {
+        "MIL-F-8785C 3.2.2.1.1": "Short-period frequency and CAP",
+        "MIL-F-8785C 3.2.2.1.2": "Short-period damping",
+        "MIL-F-8785C 3.3.1.1": "Dutch roll",
+        "MIL-F-8785C 3.3.1.2": "Roll-mode time constant and times to double",
+        "MIL-F-8785C 3.3.1.3": "Roll-mode time constant and times to double",
+        "MIL-F-8785C 3.2.1.2": "Roll-mode time constant and times to double",
+    }
+    out: list[Chart] = []
+    seen = set()
+    for f in view.worst[:5]:
+        title = want.get(f["requirement"])
+        if title is None or (f["condition"], title) in seen:
+            continue
+        cond = next(c for c in view.conditions if c["id"] == f["condition"])
+        chart = next((ch for ch in cond["charts"] if ch.title == title), None)
+        if chart is not None:
+            seen.add((f["condition"], title))
+            out.append(Chart(f"{f['condition']}: {title}", chart.svg, chart.caption, chart.png))
+    return out[:3]
+
+
+def summary_line(view: View) -> dict[str, Any]:
+    c = view.counts
+    worst = view.worst[0] if view.worst else None
+    return {
+        "pass": c.get("pass", 0),
+        "fail": c.get("fail", 0),
+        "not-evaluated": c.get("not-evaluated", 0),
+        "not-applicable": c.get("not-applicable", 0),
+        "worst": None if worst is None else f"{worst['condition']} {worst['requirement']}: {_verdict(worst)}",
+    }
+
+
+def write_index(entries: list[tuple[dict, ReportFiles]], out: Path) -> Path:
+    text = _env().get_template("index.html.j2").render(
+        entries=entries, css=(data_dir("templates") / "report.css").read_text(), version=__version__, date=report_date()
+    )
+    path = out / "index.html"
+    _write_text(path, text)
+    return path
