@@ -79,7 +79,14 @@ def _legend_levels(ax, levels=(1, 2, 3, None), below: bool = False) -> None:
     handles = [Patch(facecolor=LEVEL_COLOURS[lv], edgecolor="#999", label=LEVEL_NAMES[lv]) for lv in levels]
     handles += ax.get_legend_handles_labels()[0]
     if below:
-        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.28), ncol=len(handles), framealpha=0.9, fontsize=7)
+        ax.legend(
+            handles=handles,
+            loc="upper center",
+            bbox_to_anchor=(0.5, -0.28),
+            ncol=len(handles),
+            framealpha=0.9,
+            fontsize=7,
+        )
     else:
         ax.legend(handles=handles, loc="best", framealpha=0.9)
 
@@ -119,7 +126,9 @@ def cap_chart(case: Case, points: list[tuple[float, float, str]], title: str) ->
             lower = np.maximum(lower, wmin)
         upper = np.sqrt(cmax * na) if cmax is not None else np.full_like(na, y_hi)
         mask = na >= (nmin or 0.0)
-        ax.fill_between(na, np.maximum(lower, y_lo), upper, where=mask & (upper > lower), color=LEVEL_COLOURS[int(level)], lw=0)
+        ax.fill_between(
+            na, np.maximum(lower, y_lo), upper, where=mask & (upper > lower), color=LEVEL_COLOURS[int(level)], lw=0
+        )
         style = {"color": "#555", "lw": 0.9}
         for value, ls, kind in ((cmin, "--", "min"), (cmax, "-", "max")):
             if not value:
@@ -131,7 +140,13 @@ def cap_chart(case: Case, points: list[tuple[float, float, str]], title: str) ->
         if wmin is not None:
             ax.plot([max(nmin or 1.0, 1.0), 100], [wmin, wmin], ls=":", gid=f"L{level}-wsp-min={wmin:g}", **style)
         if nmin is not None:
-            ax.plot([nmin, nmin], [max(wmin or y_lo, y_lo), math.sqrt((cmax or 1e9) * nmin)], ls=":", gid=f"L{level}-nalpha-min={nmin:g}", **style)
+            ax.plot(
+                [nmin, nmin],
+                [max(wmin or y_lo, y_lo), math.sqrt((cmax or 1e9) * nmin)],
+                ls=":",
+                gid=f"L{level}-nalpha-min={nmin:g}",
+                **style,
+            )
     for n_alpha, wsp, label in points:
         ax.plot([n_alpha], [wsp], ls="none", label=label, **POINT)
     ax.set_xscale("log")
@@ -181,7 +196,9 @@ def range_chart(
             ax.barh(i, b - a, left=a, height=0.6, color=LEVEL_COLOURS[int(level)], lw=0)
             for v, kind in ((lo, "min"), (hi, "max")):
                 if v is not None and not math.isinf(v) and v <= x_max:
-                    ax.plot([v, v], [i - 0.3, i + 0.3], color="#555", lw=0.9, gid=f"{row['label']}-L{level}-{kind}={v:g}")
+                    ax.plot(
+                        [v, v], [i - 0.3, i + 0.3], color="#555", lw=0.9, gid=f"{row['label']}-L{level}-{kind}={v:g}"
+                    )
         value = row["value"]
         if value is None or (isinstance(value, float) and math.isinf(value)):
             ax.annotate("∞ →", (x_max, i), ha="right", va="center", fontsize=8, color=POINT["color"])
@@ -248,8 +265,19 @@ def roll_history_chart(history: dict[str, Any], marks: list[tuple[float, float, 
     phi = [abs(x) for x in history["phi"]["value"]]
     ax.plot(t, phi, color=POINT["color"], lw=1.6, label="|φ| (linear model)")
     for time, bank, level in marks:
-        ax.plot([time], [bank], marker="v", ls="none", color="#555", markerfacecolor=LEVEL_COLOURS[level], markersize=9, gid=f"L{level}-t={time:g}-phi={bank:g}")
-        ax.annotate(f"L{level}: {bank:g}° in {time:g} s", (time, bank), xytext=(4, 4), textcoords="offset points", fontsize=7)
+        ax.plot(
+            [time],
+            [bank],
+            marker="v",
+            ls="none",
+            color="#555",
+            markerfacecolor=LEVEL_COLOURS[level],
+            markersize=9,
+            gid=f"L{level}-t={time:g}-phi={bank:g}",
+        )
+        ax.annotate(
+            f"L{level}: {bank:g}° in {time:g} s", (time, bank), xytext=(4, 4), textcoords="offset points", fontsize=7
+        )
     ax.set_xlabel("time  [s]")
     ax.set_ylabel("bank angle change  [deg]")
     ax.set_title(title)
@@ -280,7 +308,14 @@ def pole_map(modes: dict[str, dict[str, Any]], title: str) -> Figure:
     markers = {"short_period": "o", "phugoid": "s", "dutch_roll": "D", "roll": ">", "spiral": "<", "roll_spiral": "h"}
     for name in modes:
         xy = [(p[0], p[1]) for p in pts if p[2] == name]
-        ax.plot([p[0] for p in xy], [p[1] for p in xy], ls="none", marker=markers.get(name, "x"), label=name.replace("_", " "), markersize=6)
+        ax.plot(
+            [p[0] for p in xy],
+            [p[1] for p in xy],
+            ls="none",
+            marker=markers.get(name, "x"),
+            label=name.replace("_", " "),
+            markersize=6,
+        )
     ax.axvline(0, color="#999", lw=0.8)
     ax.axhline(0, color="#999", lw=0.8)
     ax.set_xlabel("real part  [1/s]")

@@ -202,7 +202,13 @@ def check_cmd(aircraft: str, json_out: str | None, catalogue_dir: str | None) ->
 @click.option("--quiet", "-q", is_flag=True, help="No progress display.")
 @_catalogue_option
 def report_cmd(
-    aircraft: tuple[str, ...], all_: bool, out_dir: str, formats: str, handout: bool, quiet: bool, catalogue_dir: str | None
+    aircraft: tuple[str, ...],
+    all_: bool,
+    out_dir: str,
+    formats: str,
+    handout: bool,
+    quiet: bool,
+    catalogue_dir: str | None,
 ) -> None:
     """Compliance reports (HTML, PDF) of AIRCRAFT (ids or files), or of the whole database."""
     from pathlib import Path
@@ -218,7 +224,7 @@ def report_cmd(
     names = list(aircraft) + (embedded_ids() if all_ else [])
     if not names:
         raise WorkbenchError("give one or more aircraft, or --all")
-    cat = _catalogue(catalogue_dir)
+    _catalogue(catalogue_dir)  # a bad catalogue fails here, before any worker starts
     planes = [resolve_aircraft(n) for n in names]  # every input is read before anything is written
     out = Path(out_dir)
     jobs = [(ac.path, catalogue_dir, str(out), fmts, handout) for ac in planes]

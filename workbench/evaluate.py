@@ -24,7 +24,15 @@ from simpleeval import EvalWithCompoundTypes, InvalidExpression
 from .catalogue import FUNCTIONS, Applies, Case, Catalogue, Condition, Record, formula_names, unit_factor
 from .metrics import DECLARED, Metric
 
-__all__ = ["Context", "evaluate_record", "evaluate_condition", "applicable_records", "limit_curve", "matching_case", "STATUSES"]
+__all__ = [
+    "Context",
+    "evaluate_record",
+    "evaluate_condition",
+    "applicable_records",
+    "limit_curve",
+    "matching_case",
+    "STATUSES",
+]
 
 STATUSES = ("pass", "fail", "not-evaluated", "not-applicable")
 

@@ -20,20 +20,27 @@ from typing import Any
 import jinja2
 import numpy as np
 
-from . import __version__
-from . import charts
+from . import __version__, charts
 from .catalogue import Catalogue, Record
 from .database import data_dir
 from .errors import WorkbenchError
 from .evaluate import Context, limit_curve, matching_case
 from .metrics import DECLARED, Metric
 
-__all__ = ["render_html", "render_pdf", "write_report", "write_index", "ReportFiles", "report_date", "PdfUnavailable"]
+__all__ = [
+    "render_html",
+    "render_pdf",
+    "write_report",
+    "write_index",
+    "ReportFiles",
+    "report_date",
+    "PdfUnavailableError",
+]
 
 STATUS_ORDER = {"fail": 0, "not-evaluated": 1, "pass": 2, "not-applicable": 3}
 
 
-class PdfUnavailable(WorkbenchError):
+class PdfUnavailableError(WorkbenchError):
     """WeasyPrint (or its system libraries) cannot be loaded."""
 
 
@@ -143,8 +150,18 @@ def _cap(cat: Catalogue, doc: dict, cond: dict, ctx: Context, png: bool = False)
     case = matching_case(rec, ctx)
     if case is None:
         return None
-    fig = charts.cap_chart(case, [(m["n_alpha"]["value"], m["short_period.wn"]["value"], cond["id"])], f"Short period, Category {ctx.category}, Class {ctx.aircraft_class}")
-    return _chart("Short-period frequency and CAP", fig, f"MIL-F-8785C 3.2.2.1.1 (Figures 1-3): ω_sp = {_num(m['short_period.wn']['value'])} rad/s, n/α = {_num(m['n_alpha']['value'])} g/rad, CAP = {_num(m['cap']['value'])} 1/s² — {_verdict(f)}.", png)
+    fig = charts.cap_chart(
+        case,
+        [(m["n_alpha"]["value"], m["short_period.wn"]["value"], cond["id"])],
+        f"Short period, Category {ctx.category}, Class {ctx.aircraft_class}",
+    )
+    return _chart(
+        "Short-period frequency and CAP",
+        fig,
+        f"MIL-F-8785C 3.2.2.1.1 (Figures 1-3): ω_sp = {_num(m['short_period.wn']['value'])} rad/s, "
+        f"n/α = {_num(m['n_alpha']['value'])} g/rad, CAP = {_num(m['cap']['value'])} 1/s² — {_verdict(f)}.",
+        png,
+    )
 
 
 def _verdict(f: dict) -> str:
@@ -155,20 +172,22 @@ def _verdict(f: dict) -> str:
 
 def _damping(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
     rows = []
-    for rid, metric, label, xmax in (
-        ("MIL-F-8785C 3.2.2.1.2", "short_period.zeta", "ζ_sp", 2.2),
-    ):
+    for rid, metric, label, xmax in (("MIL-F-8785C 3.2.2.1.2", "short_period.zeta", "ζ_sp", 2.2),):
         f = _finding(cond, rid)
         if f is None or f["status"] not in ("pass", "fail"):
             continue
         case = matching_case(cat.record(rid), ctx)
         if case is None:
             continue
-        rows.append({"label": label, "case": case, "metric": metric, "value": cond["metrics"][metric]["value"], "x_max": xmax})
+        rows.append(
+            {"label": label, "case": case, "metric": metric, "value": cond["metrics"][metric]["value"], "x_max": xmax}
+        )
     if not rows:
         return None
     fig = charts.range_chart(rows, "Short-period damping (Table IV)", "damping ratio  [-]")
-    return _chart("Short-period damping", fig, "MIL-F-8785C 3.2.2.1.2, Table IV: Level bands and the condition's ζ_sp.", png)
+    return _chart(
+        "Short-period damping", fig, "MIL-F-8785C 3.2.2.1.2, Table IV: Level bands and the condition's ζ_sp.", png
+    )
 
 
 def _times(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
@@ -189,8 +208,16 @@ def _times(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart
         rows.append({"label": label, "case": case, "metric": metric, "value": value, "x_max": 1000.0})
     if not rows:
         return None
-    fig = charts.range_chart(rows, "Roll mode and times to double (Tables VII, VIII; 3.2.1.2)", "time  [s]  (log scale)", log=True)
-    return _chart("Roll-mode time constant and times to double", fig, "MIL-F-8785C Table VII (τ_R, maximum), Table VIII (spiral time to double, minimum) and 3.2.1.2 Level 3 (phugoid time to double, minimum); ∞ marks a convergent mode.", png)
+    fig = charts.range_chart(
+        rows, "Roll mode and times to double (Tables VII, VIII; 3.2.1.2)", "time  [s]  (log scale)", log=True
+    )
+    return _chart(
+        "Roll-mode time constant and times to double",
+        fig,
+        "MIL-F-8785C Table VII (τ_R, maximum), Table VIII (spiral time to double, minimum) and 3.2.1.2 "
+        "Level 3 (phugoid time to double, minimum); ∞ marks a convergent mode.",
+        png,
+    )
 
 
 def _dutch_roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
@@ -207,10 +234,23 @@ def _dutch_roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> 
     curves = {}
     for level in ("1", "2", "3"):
         zmin = limit_curve(rec, case, level, "dutch_roll.zeta", "min", ctx, "dutch_roll.wn", grid)
-        wmin = next((c.min for c in case.levels[level] if c.metric == "dutch_roll.wn" and isinstance(c.min, float)), None)
+        wmin = next(
+            (c.min for c in case.levels[level] if c.metric == "dutch_roll.wn" and isinstance(c.min, float)), None
+        )
         curves[int(level)] = (np.array(grid), np.array([np.nan if z is None else z for z in zmin]), wmin)
-    fig = charts.dutch_roll_chart(curves, (m["dutch_roll.wn"]["value"], m["dutch_roll.zeta"]["value"]), m["dutch_roll.phi_beta"]["value"], f"Dutch roll, Category {ctx.category}, Class {ctx.aircraft_class}")
-    return _chart("Dutch roll", fig, f"MIL-F-8785C 3.3.1.1, Table VI with the ζ_d·ω_nd minimum and the |φ/β| increase at this condition's |φ/β|: {_verdict(f)}.", png)
+    fig = charts.dutch_roll_chart(
+        curves,
+        (m["dutch_roll.wn"]["value"], m["dutch_roll.zeta"]["value"]),
+        m["dutch_roll.phi_beta"]["value"],
+        f"Dutch roll, Category {ctx.category}, Class {ctx.aircraft_class}",
+    )
+    return _chart(
+        "Dutch roll",
+        fig,
+        "MIL-F-8785C 3.3.1.1, Table VI with the ζ_d·ω_nd minimum and the |φ/β| increase at this "
+        f"condition's |φ/β|: {_verdict(f)}.",
+        png,
+    )
 
 
 def _roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
@@ -219,7 +259,9 @@ def _roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart 
         return None
     marks = []
     for f in cond["findings"]:
-        if f["status"] not in ("pass", "fail") or not str(f["metric"] or "").startswith("roll_performance.time_to_bank_"):
+        if f["status"] not in ("pass", "fail") or not str(f["metric"] or "").startswith(
+            "roll_performance.time_to_bank_"
+        ):
             continue
         for level, conds in f["limits"].items():
             for c in conds:
@@ -227,15 +269,28 @@ def _roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart 
                     bank = float(c["metric"].rsplit("_", 1)[1])
                     marks.append((c["max"], bank, None if level == "pass" else int(level)))
         break
-    fig = charts.roll_history_chart(hist, sorted(set(marks)), f"Full aileron ({_num(hist['aileron']['value'], 3)} deg), rudder fixed")
-    return _chart("Roll performance", fig, "Bank angle after an abrupt full roll-control input from wings level (linear model); triangles: the time allowed per Level for the bank change the applicable table requires.", png)
+    fig = charts.roll_history_chart(
+        hist, sorted(set(marks)), f"Full aileron ({_num(hist['aileron']['value'], 3)} deg), rudder fixed"
+    )
+    return _chart(
+        "Roll performance",
+        fig,
+        "Bank angle after an abrupt full roll-control input from wings level (linear model); triangles: "
+        "the time allowed per Level for the bank change the applicable table requires.",
+        png,
+    )
 
 
 def _poles(cond: dict, png: bool = False) -> Chart | None:
     if not cond["modes"]:
         return None
     fig = charts.pole_map(cond["modes"], "Poles of the identified modes")
-    return _chart("Pole map", fig, "Eigenvalues of the longitudinal and lateral-directional models; grey lines of constant damping ratio.", png)
+    return _chart(
+        "Pole map",
+        fig,
+        "Eigenvalues of the longitudinal and lateral-directional models; grey lines of constant damping ratio.",
+        png,
+    )
 
 
 def condition_charts(cat: Catalogue, doc: dict, cond: dict, png: bool = False) -> list[Chart]:
@@ -337,12 +392,17 @@ class View:
     unverified: int = 0
 
 
-def build_view(doc: dict[str, Any], cat: Catalogue, input_path: str = "", with_charts: bool = True, png: bool = False) -> View:
+def build_view(
+    doc: dict[str, Any], cat: Catalogue, input_path: str = "", with_charts: bool = True, png: bool = False
+) -> View:
     v = View(doc=doc, date=report_date(), input_path=input_path)
     req_order: dict[str, dict[str, Any]] = {}
     for cond in doc["conditions"]:
         for f in cond["findings"]:
-            req_order.setdefault(f["requirement"], {"id": f["requirement"], "title": f["title"], "document": f["document"], "verified": f["verified"]})
+            req_order.setdefault(
+                f["requirement"],
+                {"id": f["requirement"], "title": f["title"], "document": f["document"], "verified": f["verified"]},
+            )
     v.requirements = list(req_order.values())
     all_findings = [(c, f) for c in doc["conditions"] for f in c["findings"]]
     for _c, f in all_findings:
@@ -371,7 +431,10 @@ def build_view(doc: dict[str, Any], cat: Catalogue, input_path: str = "", with_c
             groups.setdefault(_cause(f.get("reason")), {}).setdefault(rid, []).append(c["id"])
         elif f["status"] == "not-applicable":
             na.setdefault(rid, (f["reason"] or "", []))[1].append(c["id"])
-    v.missing_groups = [(cause, list(reqs.items())) for cause, reqs in sorted(groups.items(), key=lambda kv: -sum(len(x) for x in kv[1].values()))]
+    v.missing_groups = [
+        (cause, list(reqs.items()))
+        for cause, reqs in sorted(groups.items(), key=lambda kv: -sum(len(x) for x in kv[1].values()))
+    ]
     v.inapplicable = [(rid, reason, conds) for rid, (reason, conds) in na.items()]
     v.estimated = any(c["estimated_inputs"] for c in doc["conditions"])
     v.unverified = sum(1 for r in v.requirements if not r["verified"])
@@ -382,7 +445,11 @@ def build_view(doc: dict[str, Any], cat: Catalogue, input_path: str = "", with_c
         v.conditions.append(
             {
                 **cond,
-                "fc_rows": [(k.replace("_", " "), q["value"], q["unit"]) for k, q in cond["flight_condition"].items() if isinstance(q, dict)],
+                "fc_rows": [
+                    (k.replace("_", " "), q["value"], q["unit"])
+                    for k, q in cond["flight_condition"].items()
+                    if isinstance(q, dict)
+                ],
                 "mode_rows": [(name.replace("_", " "), m) for name, m in cond["modes"].items()],
                 "findings_view": [{**f, "limits_text": _limits_text(f), "cell": _cell(f)} for f in findings],
                 "unevaluated_groups": _groups(f for f in findings if f["status"] == "not-evaluated"),
@@ -399,14 +466,18 @@ def render_html(view: View, template: str = "report.html.j2", print_mode: bool =
     """The report as one self-contained HTML file (charts inline SVG); ``print_mode`` gives
     the same document with the charts as PNG, which WeasyPrint lays out much faster."""
     css = (data_dir("templates") / "report.css").read_text()
-    return _env().get_template(template).render(v=view, css=css, version=__version__, declared=DECLARED, print_mode=print_mode)
+    return (
+        _env()
+        .get_template(template)
+        .render(v=view, css=css, version=__version__, declared=DECLARED, print_mode=print_mode)
+    )
 
 
 def render_pdf(html: str, path: Path) -> None:
     try:
         import weasyprint
     except (ImportError, OSError) as exc:
-        raise PdfUnavailable(
+        raise PdfUnavailableError(
             "PDF not written: WeasyPrint cannot load its system libraries "
             f"({exc.__class__.__name__}: {str(exc).splitlines()[0][:120]}). Install Pango, e.g. "
             "`apt-get install libpango-1.0-0 libpangoft2-1.0-0` (Debian/Ubuntu) or `brew install pango`; "
@@ -433,7 +504,9 @@ def _write_text(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def write_report(doc: dict, cat: Catalogue, out: Path, formats: tuple[str, ...], handout: bool, input_path: str = "") -> ReportFiles:
+def write_report(
+    doc: dict, cat: Catalogue, out: Path, formats: tuple[str, ...], handout: bool, input_path: str = ""
+) -> ReportFiles:
     out.mkdir(parents=True, exist_ok=True)
     view = build_view(doc, cat, input_path, png="pdf" in formats or handout)
     stem = doc["aircraft"]
@@ -451,12 +524,14 @@ def write_report(doc: dict, cat: Catalogue, out: Path, formats: tuple[str, ...],
             hv.worst = view.worst[:5]
             worst_charts = _worst_charts(view)
             css = (data_dir("templates") / "report.css").read_text()
-            text = _env().get_template("handout.html.j2").render(
-                v=hv, css=css, version=__version__, worst_charts=worst_charts, print_mode=True
+            text = (
+                _env()
+                .get_template("handout.html.j2")
+                .render(v=hv, css=css, version=__version__, worst_charts=worst_charts, print_mode=True)
             )
             files.handout = out / f"{stem}-handout.pdf"
             render_pdf(text, files.handout)
-    except PdfUnavailable as exc:
+    except PdfUnavailableError as exc:
         files.pdf = files.handout = None
         files.pdf_error = str(exc)
     return files
@@ -499,8 +574,15 @@ def summary_line(view: View) -> dict[str, Any]:
 
 
 def write_index(entries: list[tuple[dict, ReportFiles]], out: Path) -> Path:
-    text = _env().get_template("index.html.j2").render(
-        entries=entries, css=(data_dir("templates") / "report.css").read_text(), version=__version__, date=report_date()
+    text = (
+        _env()
+        .get_template("index.html.j2")
+        .render(
+            entries=entries,
+            css=(data_dir("templates") / "report.css").read_text(),
+            version=__version__,
+            date=report_date(),
+        )
     )
     path = out / "index.html"
     _write_text(path, text)
