@@ -27,6 +27,7 @@ from .catalogue import Case  # noqa: E402
 __all__ = [
     "LEVEL_COLOURS",
     "to_svg",
+    "to_svg_png",
     "cap_chart",
     "range_chart",
     "dutch_roll_chart",
@@ -36,7 +37,7 @@ __all__ = [
 
 LEVEL_COLOURS = {1: "#cfe8cf", 2: "#fff3b0", 3: "#ffd8a8", None: "#f4c7c3"}
 LEVEL_NAMES = {1: "Level 1", 2: "Level 2", 3: "Level 3", None: "worse than Level 3"}
-POINT = {"color": "#1f3a93", "marker": "o", "markersize": 7, "markeredgecolor": "white", "zorder": 5}
+POINT: dict[str, Any] = {"color": "#1f3a93", "marker": "o", "markersize": 7, "markeredgecolor": "white", "zorder": 5}
 
 plt.rcParams.update(
     {
@@ -51,21 +52,29 @@ plt.rcParams.update(
 )
 
 
-def to_svg(fig: Figure, png: bool = False) -> str | tuple[str, str]:
-    """The figure as inline SVG text (and, with ``png``, also as a base64 PNG for print)."""
-    buf = io.StringIO()
-    fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
-    text = buf.getvalue()
-    svg = text[text.index("<svg") :]
-    if not png:
-        plt.close(fig)
-        return svg
+def to_svg(fig: Figure) -> str:
+    """The figure as inline SVG text; the figure is closed."""
+    svg = _svg(fig)
+    plt.close(fig)
+    return svg
+
+
+def to_svg_png(fig: Figure) -> tuple[str, str]:
+    """The figure as inline SVG text and as a base64 PNG (for print); the figure is closed."""
     import base64
 
+    svg = _svg(fig)
     raw = io.BytesIO()
     fig.savefig(raw, format="png", dpi=110, bbox_inches="tight")
     plt.close(fig)
     return svg, base64.b64encode(raw.getvalue()).decode("ascii")
+
+
+def _svg(fig: Figure) -> str:
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
+    text = buf.getvalue()
+    return text[text.index("<svg") :]
 
 
 def _plain_log(axis, ticks: list[float]) -> None:
@@ -129,7 +138,7 @@ def cap_chart(case: Case, points: list[tuple[float, float, str]], title: str) ->
         ax.fill_between(
             na, np.maximum(lower, y_lo), upper, where=mask & (upper > lower), color=LEVEL_COLOURS[int(level)], lw=0
         )
-        style = {"color": "#555", "lw": 0.9}
+        style: dict[str, Any] = {"color": "#555", "lw": 0.9}
         for value, ls, kind in ((cmin, "--", "min"), (cmax, "-", "max")):
             if not value:
                 continue

@@ -136,9 +136,9 @@ def _chart(title: str, fig, caption: str, png: bool) -> Chart:
     """A chart as inline SVG, plus a PNG when it will also be printed (WeasyPrint lays
     out PNGs much faster than SVGs)."""
     if png:
-        svg, data = charts.to_svg(fig, png=True)  # type: ignore[misc]
+        svg, data = charts.to_svg_png(fig)
         return Chart(title, svg, caption, data)
-    return Chart(title, charts.to_svg(fig), caption)  # type: ignore[arg-type]
+    return Chart(title, charts.to_svg(fig), caption)
 
 
 def _cap(cat: Catalogue, doc: dict, cond: dict, ctx: Context, png: bool = False) -> Chart | None:
