@@ -2,7 +2,7 @@
 """Set-up and the two commands of the README, with nothing but Python >= 3.11 installed.
 
     python3 tasks.py report   # the main job on the embedded database
-    python3 tasks.py test     # the test suite (extra arguments go to pytest)
+    python3 tasks.py test     # the test suite, on every core (extra arguments go to pytest)
     python3 tasks.py lint     # ruff and mypy
 
 Each command first makes sure ``.venv`` exists and holds this package with its test
@@ -55,9 +55,10 @@ def main(argv: list[str]) -> int:
     ensure_venv()
     task, rest = argv[0], argv[1:]
     if task == "report":
-        return run(str(BIN / "workbench"), "modes", "--all", *rest)
+        return run(str(BIN / "workbench"), "report", "--all", "--out", "reports", *rest)
     if task == "test":
-        return run(str(_python()), "-m", "pytest", *rest)
+        workers = [] if any(a.startswith("-n") for a in rest) else ["-n", "auto"]  # 2 cores on CI
+        return run(str(_python()), "-m", "pytest", *workers, *rest)
     return run(str(BIN / "ruff"), "check", "workbench", "tests", "benchmarks", "tasks.py") or run(
         str(BIN / "mypy"), "workbench"
     )

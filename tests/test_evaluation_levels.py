@@ -116,3 +116,21 @@ def test_every_embedded_aircraft_has_modal_findings_with_reasons():
             for f in c["findings"]:
                 if f["status"] in ("not-evaluated", "not-applicable"):
                     assert f["reason"], (aid, c["id"], f["requirement"])
+
+
+def test_cessna_310_approach_reports_the_30_degree_roll_it_is_judged_on():
+    # Table IXa, Class I, Category C: 30 deg in 1.3/1.8/2.6 s. The record lists 60 deg first
+    # (Categories A and B); the finding must show the 30 deg time, 1.77 s -> Level 2.
+    f, m = _finding("cessna-310", "approach", "MIL-F-8785C 3.3.4")
+    assert f["metric"] == "roll_performance.time_to_bank_30"
+    assert f["value"] == m["roll_performance.time_to_bank_30"]
+    assert f["level"] == 2
+
+
+@pytest.mark.parametrize("aircraft", ["cessna-310", "navion", "boeing-747-100", "nt-33a", "f-4c"])
+def test_headline_metric_is_one_the_finding_is_judged_on(aircraft):
+    for c in _doc(aircraft)["conditions"]:
+        for f in c["findings"]:
+            if f["status"] in ("pass", "fail") and f["limits"]:
+                judged = {lim["metric"] for limits in f["limits"].values() for lim in limits}
+                assert f["metric"] in judged, (c["id"], f["requirement"])

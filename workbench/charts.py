@@ -19,6 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.transforms import Bbox  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator  # noqa: E402
 
@@ -54,7 +55,7 @@ plt.rcParams.update(
 
 def to_svg(fig: Figure) -> str:
     """The figure as inline SVG text; the figure is closed."""
-    svg = _svg(fig)
+    svg = _svg(fig, _tight(fig))
     plt.close(fig)
     return svg
 
@@ -63,16 +64,23 @@ def to_svg_png(fig: Figure) -> tuple[str, str]:
     """The figure as inline SVG text and as a base64 PNG (for print); the figure is closed."""
     import base64
 
-    svg = _svg(fig)
+    box = _tight(fig)
+    svg = _svg(fig, box)
     raw = io.BytesIO()
-    fig.savefig(raw, format="png", dpi=110, bbox_inches="tight")
+    fig.savefig(raw, format="png", dpi=110, bbox_inches=box)
     plt.close(fig)
     return svg, base64.b64encode(raw.getvalue()).decode("ascii")
 
 
-def _svg(fig: Figure) -> str:
+def _tight(fig: Figure) -> Bbox:
+    """The figure's tight bounding box [in], measured once for every format it is saved in
+    (``bbox_inches="tight"`` would draw the figure an extra time per format)."""
+    return fig.get_tightbbox(fig.canvas.get_renderer()).padded(0.1)  # type: ignore[attr-defined]
+
+
+def _svg(fig: Figure, box: Bbox) -> str:
     buf = io.StringIO()
-    fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
+    fig.savefig(buf, format="svg", bbox_inches=box, metadata={"Date": None})
     text = buf.getvalue()
     return text[text.index("<svg") :]
 

@@ -248,9 +248,6 @@ def report_cmd(
                 results[job[0]] = _report_job(*job)
                 bar.advance(task)
     entries = [results[ac.path] for ac in planes]
-    errors = sorted({files.pdf_error for _d, files in entries if files.pdf_error})
-    for e in errors:
-        click.echo(f"warning: {e}", err=True)
     if len(entries) > 1 or all_:
         index = write_index(entries, out)
         if not quiet:
@@ -259,6 +256,9 @@ def report_cmd(
         for doc, files in entries:
             made = ", ".join(str(p.name) for p in (files.html, files.pdf, files.handout) if p)
             click.echo(f"{doc['aircraft']}: {made}")
+    errors = sorted({files.pdf_error for _d, files in entries if files.pdf_error})
+    if errors:  # a PDF was asked for and is missing: say so and fail, keeping the HTML
+        raise WorkbenchError("; ".join(errors))
 
 
 def _report_job(path: str, catalogue_dir: str | None, out: str, fmts: tuple[str, ...], handout: bool):
@@ -274,7 +274,19 @@ def _report_job(path: str, catalogue_dir: str | None, out: str, fmts: tuple[str,
         ac = load_aircraft(path)
     cat = _catalogue(catalogue_dir)
     doc = results_document(ac, catalogue=cat)
-    return doc, write_report(doc, cat, Path(out), fmts, handout, input_path=ac.path)
+    return doc, write_report(doc, cat, Path(out), fmts, handout, input_path=_display_path(ac.path))
+
+
+def _display_path(path: str) -> str:
+    """The input file as the report shows it: relative to the working folder when inside it,
+    so the same clone anywhere gives the same report."""
+    from pathlib import Path
+
+    p = Path(path).resolve()
+    try:
+        return p.relative_to(Path.cwd().resolve()).as_posix()
+    except ValueError:
+        return str(p)
 
 
 # ----------------------------------------------------------------- catalogue

@@ -272,6 +272,20 @@ def _base(rec: Record, grading: str, ctx: Context, document: str | None) -> dict
     return d
 
 
+def _headline(d: dict[str, Any], rec: Record, case: Case, ctx: Context) -> None:
+    """Report the metric the chosen case judges (Table IXa judges 60 deg in one Category and
+    30 deg in another), not merely the record's first one."""
+    used = [c.metric for conds in case.levels.values() for c in conds]
+    primary = next((n for n in rec.metrics if n in used), used[0] if used else d["metric"])
+    if primary == d["metric"] or primary is None:
+        return
+    m = ctx.metrics.get(primary)
+    d.update(metric=primary, value=m.value if m else None, unit=DECLARED.get(primary))
+    d.pop("value_note", None)
+    if m is not None and m.value is None and m.infinite:
+        d["value_note"] = f"infinite ({m.reason})"
+
+
 def evaluate_record(rec: Record, grading: str, ctx: Context, document: str | None = None) -> dict[str, Any]:
     """One finding (a plain dict in the results contract)."""
     d = _base(rec, grading, ctx, document)
@@ -296,6 +310,7 @@ def evaluate_record(rec: Record, grading: str, ctx: Context, document: str | Non
     if case is None:
         return {**d, "status": "not-applicable", "reason": "; ".join(dict.fromkeys(reasons)) or "no case applies"}
     d["case"] = case.applies.describe()
+    _headline(d, rec, case, ctx)
     if case.source:
         d["source"] = case.source.model_dump(exclude_none=True)
     if case.prohibited:

@@ -230,7 +230,10 @@ def _dutch_roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> 
     case = matching_case(rec, ctx)
     if case is None:
         return None
-    grid = list(np.linspace(0.05, max(4.0, 1.3 * m["dutch_roll.wn"]["value"]), 120))
+    wn = m["dutch_roll.wn"]["value"]
+    # the aircraft's own frequency is a grid point, so the drawn boundary passes through the
+    # limit the finding was judged against
+    grid = sorted({*np.linspace(0.05, max(4.0, 1.3 * wn), 120).tolist(), wn})
     curves = {}
     for level in ("1", "2", "3"):
         zmin = limit_curve(rec, case, level, "dutch_roll.zeta", "min", ctx, "dutch_roll.wn", grid)
@@ -331,7 +334,11 @@ def _limits_text(f: dict) -> str:
 
 def _cell(f: dict | None) -> dict[str, str]:
     if f is None:
-        return {"cls": "none", "text": ""}
+        return {"cls": "none", "text": "", "status": ""}
+    return {**_cell_look(f), "status": f["status"]}
+
+
+def _cell_look(f: dict) -> dict[str, str]:
     s = f["status"]
     if s == "not-applicable":
         return {"cls": "na", "text": "n/a"}
