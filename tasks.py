@@ -4,6 +4,7 @@
     python3 tasks.py report   # the main job on the embedded database
     python3 tasks.py test     # the test suite, on every core (extra arguments go to pytest)
     python3 tasks.py lint     # ruff and mypy
+    python3 tasks.py screenshot   # docs/report-nt-33a.png, the README's picture (needs Chromium)
 
 Each command first makes sure ``.venv`` exists and holds this package with its test
 extras, re-installing when pyproject.toml changed.
@@ -49,19 +50,45 @@ def run(*cmd: str) -> int:
 
 
 def main(argv: list[str]) -> int:
-    if not argv or argv[0] not in ("report", "test", "lint"):
+    if not argv or argv[0] not in ("report", "test", "lint", "screenshot"):
         print(__doc__)
         return 2
     ensure_venv()
     task, rest = argv[0], argv[1:]
     if task == "report":
         return run(str(BIN / "workbench"), "report", "--all", "--out", "reports", *rest)
+    if task == "screenshot":
+        return screenshot()
     if task == "test":
         workers = [] if any(a.startswith("-n") for a in rest) else ["-n", "auto"]  # 2 cores on CI
         return run(str(_python()), "-m", "pytest", *workers, *rest)
     return run(str(BIN / "ruff"), "check", "workbench", "tests", "benchmarks", "tasks.py") or run(
         str(BIN / "mypy"), "workbench"
     )
+
+
+def screenshot() -> int:
+    """The first screen of the NT-33A report, as the README shows it."""
+    import shutil
+    import tempfile
+
+    browser = next((b for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None)
+    if browser is None:
+        print("screenshot: Chromium is not installed (apt-get install chromium)", file=sys.stderr)
+        return 2
+    with tempfile.TemporaryDirectory() as tmp:
+        env = {**os.environ, "SOURCE_DATE_EPOCH": os.environ.get("SOURCE_DATE_EPOCH", "1765670400")}
+        rc = subprocess.run(
+            [str(BIN / "workbench"), "report", "nt-33a", "--out", tmp, "--format", "html", "-q"], cwd=ROOT, env=env
+        ).returncode
+        if rc:
+            return rc
+        shot = ROOT / "docs" / "report-nt-33a.png"
+        cmd = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"]
+        cmd += ["--hide-scrollbars", f"--screenshot={shot}", "--window-size=1280,2400"]
+        rc = subprocess.run([*cmd, Path(tmp, "nt-33a.html").as_uri()], capture_output=True, env=env).returncode
+        print(f"wrote {shot}" if rc == 0 else "screenshot: Chromium failed")
+        return rc
 
 
 if __name__ == "__main__":
