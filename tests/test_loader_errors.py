@@ -88,11 +88,11 @@ CASES = {
     ),
     "no derivatives": (
         GOOD[: GOOD.index("    dimensional:")] + GOOD[GOOD.index("  - id: FC1-ND") :],
-        ["'FC1'", "no derivatives"],
+        ["'FC1'", "no dynamics"],
     ),
     "both derivative forms": (
         _sub("    dimensional:\n", GOOD[GOOD.index("    aero:\n") :] + "    dimensional:\n"),
-        ["'FC1'", "not both"],
+        ["'FC1'", "not aero and dimensional"],
     ),
     "unknown axes": (_sub("      axes: body\n", "      axes: wind\n"), ["'FC1'", "dimensional.axes", "'wind'"]),
     "primed missing": (_sub("      primed: true\n", ""), ["'FC1'", "dimensional.primed"]),

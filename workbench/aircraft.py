@@ -33,6 +33,7 @@ from pydantic import (
 from . import atmosphere
 from .blocks import Controls, Engine, EngineOut, Limits, Speeds, merge
 from .errors import InputError
+from .state_space import StateSpace
 from .units import G0, UnitParseError, to_internal
 
 __all__ = [
@@ -312,6 +313,7 @@ class ConditionModel(_Strict):
     required_level: Literal[1, 2, 3] = 1
     aero: Aero | None = None
     dimensional: Dimensional | None = None
+    state_space: StateSpace | None = None
     controls: Controls | None = None
     engines: list[Engine] | None = None
     engine_out: EngineOut | None = None
@@ -347,10 +349,15 @@ class ConditionModel(_Strict):
             raise ValueError("missing required value: give 'speed' (true airspeed) or 'mach'")
         if (self.weight is None) == (self.mass is None):
             raise ValueError("give exactly one of 'weight' and 'mass'")
-        if self.aero is None and self.dimensional is None:
-            raise ValueError("the condition has no derivatives: give an 'aero' or a 'dimensional' block")
-        if self.aero is not None and self.dimensional is not None:
-            raise ValueError("give either 'aero' or 'dimensional' derivatives, not both")
+        given = [k for k in ("aero", "dimensional", "state_space") if getattr(self, k) is not None]
+        if not given:
+            raise ValueError(
+                "the condition has no dynamics: give an 'aero', a 'dimensional' or a 'state_space' block"
+            )
+        if len(given) > 1:
+            raise ValueError(f"give one of 'aero', 'dimensional' and 'state_space', not {' and '.join(given)}")
+        if self.state_space is not None:
+            return self
         block = self.aero if self.aero is not None else self.dimensional
         assert block is not None
         if not (block.has("lon") or block.has("lat")):
@@ -457,6 +464,7 @@ class FlightCondition:
     aero: dict[str, float] | None
     dimensional: dict[str, Any] | None
     description: str | None = None
+    state_space: StateSpace | None = None
     source: str | None = None
     required_level: int = 1  # MIL-F-8785C 3.1.10: 1 normally, 2 or 3 for failure states
     controls: Controls | None = None
@@ -474,12 +482,16 @@ class FlightCondition:
 
     @property
     def has_longitudinal(self) -> bool:
+        if self.state_space is not None:
+            return self.state_space.has("lon")
         block = self.aero or self.dimensional or {}
         spec = AERO_KEYS if self.aero is not None else DIMENSIONAL_KEYS
         return any(block.get(k) is not None for k, s in spec.items() if s[1] == "lon")
 
     @property
     def has_lateral(self) -> bool:
+        if self.state_space is not None:
+            return self.state_space.has("lat")
         block = self.aero or self.dimensional or {}
         spec = AERO_KEYS if self.aero is not None else DIMENSIONAL_KEYS
         return any(block.get(k) is not None for k, s in spec.items() if s[1] == "lat")
@@ -686,6 +698,7 @@ def _resolve_condition(c: ConditionModel, estimated_paths: list[str], path: str)
         inertia=inertia,
         aero=aero,
         dimensional=dim,
+        state_space=c.state_space,
         description=c.description,
         source=c.source,
         required_level=c.required_level,

@@ -168,12 +168,48 @@ def _catalogue(folder: str | None):
     return load_catalogue(Path(folder) if folder else None)
 
 
+_history_option = click.option(
+    "--history",
+    "history_path",
+    type=click.Path(dir_okay=False),
+    help="Results history (SQLite). Default: $WORKBENCH_HISTORY, else .workbench/history.sqlite.",
+)
+
+
+def _history(path: str | None):
+    from pathlib import Path
+
+    from .history import default_path
+
+    return Path(path) if path else default_path()
+
+
+def _history_usable(history_path: str | None) -> None:
+    from .history import check_usable
+
+    check_usable(_history(history_path))
+
+
+def _record(docs: list[dict], command: str, history_path: str | None) -> str:
+    from .history import record_run
+
+    path = _history(history_path)
+    run_id = record_run(path, docs, command)
+    return f"recorded run {run_id} in {path}"
+
+
 @cli.command("check")
 @click.argument("aircraft")
 @click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the results document here.")
+@click.option("--record", is_flag=True, help="Also store the results in the results history.")
+@_history_option
 @_catalogue_option
-def check_cmd(aircraft: str, json_out: str | None, catalogue_dir: str | None) -> None:
+def check_cmd(
+    aircraft: str, json_out: str | None, record: bool, history_path: str | None, catalogue_dir: str | None
+) -> None:
     """Evaluate AIRCRAFT (an embedded id or a file) and write the results JSON."""
+    if record:
+        _history_usable(history_path)
     ac = resolve_aircraft(aircraft)
     doc = results_document(ac, catalogue=_catalogue(catalogue_dir))
     if json_out:
@@ -188,6 +224,159 @@ def check_cmd(aircraft: str, json_out: str | None, catalogue_dir: str | None) ->
         click.echo(f"wrote {json_out}: {len(doc['conditions'])} conditions; findings: {summary or 'none'}")
     else:
         click.echo(dumps(doc), nl=False)
+    if record:  # stdout may carry the JSON: the note goes to stderr then
+        click.echo(_record([doc], "check", history_path), err=not json_out)
+
+
+# ------------------------------------------------------------------------ audit
+
+
+@cli.command("audit")
+@click.argument("aircraft", nargs=-1)
+@click.option("--all", "all_", is_flag=True, help="Every embedded aircraft.")
+@click.option(
+    "--baseline",
+    required=True,
+    help="A results JSON (`workbench check --json`, or a JSON list of them), or a history entry: "
+    "last, a run id, or a date YYYY-MM-DD (the last run on or before that day, UTC).",
+)
+@click.option("--junit", "junit_out", type=click.Path(dir_okay=False), help="Write JUnit XML here.")
+@click.option("--html", "html_out", type=click.Path(dir_okay=False), help="Write the HTML audit report here.")
+@click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the audit document here.")
+@click.option(
+    "--tolerance",
+    type=float,
+    default=None,
+    help="Margin loss (a fraction of the limit, as the findings' margin) beyond which a same-Level finding "
+    "is margin-reduced; default 0.05, 'inf' to ignore margins.",
+)
+@click.option("--record", is_flag=True, help="Also store today's results in the results history.")
+@_history_option
+@_catalogue_option
+def audit_cmd(
+    aircraft: tuple[str, ...],
+    all_: bool,
+    baseline: str,
+    junit_out: str | None,
+    html_out: str | None,
+    json_out: str | None,
+    tolerance: float | None,
+    record: bool,
+    history_path: str | None,
+    catalogue_dir: str | None,
+) -> int:
+    """Re-evaluate AIRCRAFT (ids or files) and compare every finding with BASELINE.
+
+    Exit 0: nothing got worse; 1: a finding regressed, became not evaluated, lost margin
+    beyond the tolerance, or was removed; 2: unusable inputs (nothing is written)."""
+    from . import audit
+
+    names = list(aircraft) + (embedded_ids() if all_ else [])
+    if not names:
+        raise WorkbenchError("give one or more aircraft, or --all")
+    tol = audit.DEFAULT_TOLERANCE if tolerance is None else tolerance
+    if record:
+        _history_usable(history_path)
+    planes = [resolve_aircraft(n) for n in names]  # every input is read before anything is written
+    ids = [ac.id for ac in planes]
+    if len(set(ids)) < len(ids):
+        raise WorkbenchError(f"aircraft given twice: {', '.join(sorted({i for i in ids if ids.count(i) > 1}))}")
+    base = _baseline(baseline, ids, history_path)
+    cat = _catalogue(catalogue_dir)
+    docs = [results_document(ac, catalogue=cat) for ac in planes]
+    doc = audit.audit_document(base, docs, tol)
+    outputs = [
+        (json_out, lambda: dumps(doc)),
+        (junit_out, lambda: audit.junit_xml(doc)),
+        (html_out, lambda: audit.render_audit_html(doc)),
+    ]
+    texts = [(path, make()) for path, make in outputs if path]  # rendered before any file is written
+    for path, text in texts:
+        _write_atomic(path, text)
+    click.echo(audit.console_summary(doc), nl=False)
+    for path, _text in texts:
+        click.echo(f"wrote {path}")
+    if record:
+        click.echo(_record(docs, "audit", history_path))
+    return audit.exit_code(doc)
+
+
+def _baseline(given: str, aircraft: list[str], history_path: str | None):
+    from pathlib import Path
+
+    from . import audit, history
+
+    if Path(given).is_file() or not history.is_history_key(given):
+        return audit.load_baseline_file(given)
+    path = _history(history_path)
+    picked, how = history.select(path, given, aircraft)
+    return audit.baseline_from_documents(given, how, picked, str(path))
+
+
+def _write_atomic(path: str, text: str) -> None:
+    """A reader never sees a half-written file; a failure leaves none."""
+    import tempfile
+    from pathlib import Path
+
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+@cli.command("history")
+@_history_option
+def history_cmd(history_path: str | None) -> None:
+    """List the runs in the results history."""
+    from .history import list_runs
+
+    path = _history(history_path)
+    if not path.exists():
+        click.echo(f"no results history at {path}: record runs with `workbench check AIRCRAFT --record`")
+        return
+    runs = list_runs(path)
+    table = Table(
+        "run",
+        "recorded (UTC)",
+        "workbench",
+        "command",
+        "aircraft",
+        "pass",
+        "fail",
+        "n/e",
+        "n/a",
+        "inputs sha256",
+        "catalogue sha256",
+        box=None,
+        pad_edge=False,
+    )
+    for run in runs:
+        totals: dict[str, int] = {}
+        for e in run.entries:
+            for k, n in e.counts.items():
+                totals[k] = totals.get(k, 0) + n
+        names = [e.aircraft for e in run.entries]
+        shown = ", ".join(names) if len(names) <= 3 else f"{len(names)} aircraft ({', '.join(names[:2])}, …)"
+        inputs = run.entries[0].input_sha256[:12] if len(run.entries) == 1 else f"{len(run.entries)} files"
+        cats = sorted({f"{d} {h[:8]}" for e in run.entries for d, h in e.catalogue.items()})
+        table.add_row(
+            str(run.id),
+            run.recorded_at,
+            run.workbench_version,
+            run.command,
+            shown,
+            *(str(totals.get(k, 0)) for k in ("pass", "fail", "not-evaluated", "not-applicable")),
+            inputs,
+            "; ".join(cats),
+        )
+    _console().print(table)
+    click.echo(f"{len(runs)} runs in {path}")
 
 
 # -------------------------------------------------------------------- report
@@ -406,7 +595,7 @@ def tf_cmd(aircraft: str, condition: str, input_: str, output: str, json_out: st
 def main(argv: list[str] | None = None) -> int:
     warnings.showwarning = _show_warning
     try:
-        cli.main(args=argv, prog_name="workbench", standalone_mode=False)
+        rv = cli.main(args=argv, prog_name="workbench", standalone_mode=False)
     except WorkbenchError as exc:
         click.echo(f"error: {exc}", err=True)
         return EXIT_INPUT
@@ -419,7 +608,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         click.echo("interrupted", err=True)
         return 130
-    return 0
+    return rv if isinstance(rv, int) else 0  # `audit` returns 1 when a finding got worse
 
 
 def entry() -> None:

@@ -27,6 +27,7 @@ import numpy as np
 
 from .aircraft import Aircraft, FlightCondition, Inertia
 from .errors import InputError
+from .state_space import KINEMATIC, axis_model_parts, internal_matrices
 from .units import G0
 
 __all__ = [
@@ -72,12 +73,15 @@ class LinearModel:
     V: float
     alpha0: float
     gamma0: float
-    source: str  # "aero" | "dimensional/body" | "dimensional/stability"
+    source: str  # "aero" | "dimensional/body" | "dimensional/stability" | "state_space"
     assumptions: tuple[str, ...] = field(default=())
     # stability-axis aerodynamic derivatives for steady manoeuvres (longitudinal only):
     # Za, Zq, Zde (ft/s^2 per rad, per rad/s, per rad: normal force per unit mass, +down),
     # Ma, Mq, Mde (rad/s^2 per rad, per rad/s, per rad); no kinematic terms
     derivatives: dict[str, float] = field(default_factory=dict)
+    # the other axis's canonical states, present in a coupled (state-space) model: their
+    # roots belong to the other axis and mode identification leaves them to it
+    foreign_states: tuple[str, ...] = ()
 
     @property
     def theta0(self) -> float:
@@ -371,10 +375,53 @@ def _lat_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     )
 
 
+# ------------------------------------------------------------------ state space
+
+
+def _state_space(fc: FlightCondition, axis: str) -> LinearModel:
+    """One axis of a ``state_space`` block: the whole coupled matrix, this axis's states first."""
+    ss = fc.state_space
+    assert ss is not None
+    A, B = internal_matrices(ss)
+    A, B, states, inputs, foreign, shift = axis_model_parts(ss, A, B, axis, fc.alpha0)
+    first = ("elevator",) if axis == "longitudinal" else ("aileron", "rudder")
+    notes = [f"dynamics given as a state space ({ss.source or 'source not stated'}), coupled axes kept"]
+    for k, name in enumerate(first):  # downstream code finds the primary surfaces in the first columns
+        if name not in inputs:
+            B = np.insert(B, k, 0.0, axis=1)
+            inputs = (*inputs[:k], name, *inputs[k:])
+            notes.append(f"no {name} input in the state space (taken as zero)")
+    kinematic = [s for s in ss.states if s in KINEMATIC]
+    if kinematic:
+        notes.append(
+            f"kinematic states ({', '.join(kinematic)}) separated out: nothing in flat-earth dynamics "
+            f"depends on them; without them the other roots move by {shift:.1e} 1/s"
+        )
+    derivs: dict[str, float] = {}
+    if axis == "longitudinal":
+        # steady manoeuvres need the alpha and q rows only: with alpha_dot = q_dot = 0 the
+        # rows give the normal-force and moment balances exactly (alpha_dot terms drop out)
+        V = fc.V
+        a, q, de = states.index("alpha"), states.index("q"), 0
+        derivs = {
+            "Za": V * A[a, a],
+            "Zq": V * (A[a, q] - 1.0),
+            "Zde": V * B[a, de],
+            "Ma": A[q, a],
+            "Mq": A[q, q],
+            "Mde": B[q, de],
+        }
+    return LinearModel(
+        axis, A, B, states, inputs, fc.V, fc.alpha0, fc.gamma0, "state_space", tuple(notes), derivs, foreign
+    )
+
+
 def longitudinal(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
     """The longitudinal model, or None when the condition has no longitudinal data."""
     if not fc.has_longitudinal:
         return None
+    if fc.state_space is not None:
+        return _state_space(fc, "longitudinal")
     return _lon_aero(ac, fc) if fc.aero is not None else _lon_dimensional(ac, fc)
 
 
@@ -382,4 +429,6 @@ def lateral(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
     """The lateral-directional model, or None when the condition has no lateral data."""
     if not fc.has_lateral:
         return None
+    if fc.state_space is not None:
+        return _state_space(fc, "lateral")
     return _lat_aero(ac, fc) if fc.aero is not None else _lat_dimensional(ac, fc)

@@ -236,6 +236,22 @@ def _units(lam: np.ndarray) -> list[_Unit]:
     return units
 
 
+def _own_units(units: list[_Unit], P: np.ndarray, own: list[int], foreign: list[int], axis: str) -> list[_Unit]:
+    """The units of a coupled model that belong to this axis: those living more in its
+    canonical states than in the other axis's (ties, e.g. an engine root that lives in
+    neither, go to the longitudinal axis), so that every root lands in exactly one axis."""
+
+    def share(u: _Unit, rows: list[int]) -> float:
+        return float(np.mean([P[rows, i].sum() for i in u.idx]))
+
+    out = []
+    for u in units:
+        mine, theirs = share(u, own), share(u, foreign)
+        if mine > theirs or (mine == theirs and axis == "longitudinal"):
+            out.append(u)
+    return out
+
+
 def _unit_participation(P: np.ndarray, idx: tuple[int, ...], names: tuple[str, ...]) -> dict[str, float]:
     return {s: float(np.mean([P[r, i] for i in idx])) for r, s in enumerate(names)}
 
@@ -288,6 +304,8 @@ def identify(model: LinearModel) -> ModeSet:
     canonical = {"longitudinal": ("u", "alpha", "q", "theta"), "lateral": ("beta", "p", "r", "phi")}[model.axis]
     units = _units(lam)
     canon_rows = [names.index(s) for s in canonical]
+    if model.foreign_states:
+        units = _own_units(units, P, canon_rows, [names.index(s) for s in model.foreign_states], model.axis)
     # roots living mostly in non-canonical states (actuators, washouts, engine...) are not airframe modes
     airframe = [u for u in units if float(np.mean([P[canon_rows, i].sum() for i in u.idx])) >= 0.5]
     extra = [u for u in units if u not in airframe]

@@ -90,6 +90,14 @@ def context(ca: ConditionAnalysis, metrics: dict[str, Metric]) -> Context:
     )
 
 
+def _derivative_form(fc: FlightCondition) -> str:
+    if fc.state_space is not None:
+        return f"state_space/{fc.state_space.axes}"
+    if fc.aero is not None:
+        return "aero"
+    return f"dimensional/{(fc.dimensional or {}).get('axes')}"
+
+
 def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None) -> dict[str, Any]:
     fc = ca.condition
     cache: dict = {}
@@ -109,7 +117,7 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
         "id": fc.id,
         "description": fc.description,
         "flight_condition": _flight_condition(fc),
-        "derivatives": "aero" if fc.aero is not None else f"dimensional/{(fc.dimensional or {}).get('axes')}",
+        "derivatives": _derivative_form(fc),
         "estimated_inputs": list(fc.estimated),
         "modes": modes,
         "mode_notes": notes,

@@ -1,0 +1,405 @@
+"""The results history: every recorded run's results documents, in one SQLite file.
+
+``workbench check AIRCRAFT --record`` (and ``workbench audit ... --record``) append a *run*:
+its time (UTC), the workbench version, the command, and per aircraft the input-file sha256,
+the catalogue documents' sha256 and the results document itself. Documents are stored once
+per content (keyed by the sha256 of their JSON text, zlib-compressed), so a nightly run on
+unchanged data adds a few rows, not a megabyte.
+
+Safety:
+
+- every write is one ``BEGIN IMMEDIATE`` transaction in SQLite's rollback-journal mode, so
+  a run that is killed mid-write leaves a hot journal that the next opener rolls back: the
+  history holds every committed run and nothing of the killed one;
+- two runs at once serialise on the database lock (a busy timeout of :data:`BUSY_TIMEOUT`
+  seconds), both runs are kept;
+- the file carries an application id and a format version (``PRAGMA application_id``,
+  ``PRAGMA user_version``); a file of another program, a newer format or an older one is
+  rejected with a message naming the file, never read with the wrong meaning;
+- a stored document's sha256 is checked when it is read back.
+
+Default location: ``$WORKBENCH_HISTORY``, else ``.workbench/history.sqlite`` in the working
+directory.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import json
+import os
+import re
+import sqlite3
+import time
+import zlib
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from . import __version__
+from .errors import InputError, WorkbenchError
+
+__all__ = [
+    "APPLICATION_ID",
+    "BUSY_TIMEOUT",
+    "DEFAULT_PATH",
+    "ENV_VAR",
+    "FORMAT_VERSION",
+    "Entry",
+    "Run",
+    "check_usable",
+    "default_path",
+    "is_history_key",
+    "list_runs",
+    "record_run",
+    "select",
+]
+
+FORMAT_VERSION = 1
+APPLICATION_ID = 0x46515742  # "FQWB": tells a workbench history from any other SQLite file
+BUSY_TIMEOUT = 60.0  # s a writer waits for another run's transaction
+DEFAULT_PATH = Path(".workbench") / "history.sqlite"
+ENV_VAR = "WORKBENCH_HISTORY"
+# Test hook: when set to a file name, a writer creates that file inside its transaction and
+# then sleeps, so a test can kill it mid-write or start a second writer against the lock.
+_PAUSE_VAR = "WORKBENCH_TEST_HISTORY_PAUSE"
+_SQLITE_MAGIC = b"SQLite format 3\x00"
+_DATE = re.compile(r"^\d{4}-\d{2}-\d{2}$")
+
+_SCHEMA = """
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE runs (
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  recorded_at TEXT NOT NULL,            -- ISO 8601, UTC, e.g. 2026-05-09T02:00:03Z
+  workbench_version TEXT NOT NULL,
+  command TEXT NOT NULL
+);
+CREATE TABLE documents (
+  sha256 TEXT PRIMARY KEY,              -- of the uncompressed JSON text
+  body BLOB NOT NULL                    -- zlib-compressed results document (UTF-8 JSON)
+);
+CREATE TABLE results (
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  aircraft TEXT NOT NULL,
+  input_sha256 TEXT NOT NULL,
+  catalogue TEXT NOT NULL,              -- JSON object: document -> sha256
+  counts TEXT NOT NULL,                 -- JSON object: finding status -> count
+  document_sha256 TEXT NOT NULL REFERENCES documents(sha256),
+  PRIMARY KEY (run_id, aircraft)
+);
+CREATE INDEX results_by_aircraft ON results(aircraft, run_id);
+"""
+_TABLES = {"meta", "runs", "documents", "results"}
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One aircraft's results in one run."""
+
+    run_id: int
+    aircraft: str
+    input_sha256: str
+    catalogue: dict[str, str]
+    counts: dict[str, int]
+    document_sha256: str
+
+
+@dataclass(frozen=True)
+class Run:
+    id: int
+    recorded_at: str
+    workbench_version: str
+    command: str
+    entries: tuple[Entry, ...]
+
+
+def default_path() -> Path:
+    env = os.environ.get(ENV_VAR)
+    return Path(env) if env else DEFAULT_PATH
+
+
+def is_history_key(text: str) -> bool:
+    """``last``, a run id or a date: the baseline names a history entry, not a file."""
+    return text == "last" or text.isdigit() or bool(_DATE.match(text))
+
+
+# ------------------------------------------------------------------ opening
+
+
+def _reject(path: Path, message: str) -> InputError:
+    return InputError(message, file=str(path))
+
+
+def _check_header(path: Path) -> None:
+    """A file that is not SQLite at all is named as such before SQLite guesses."""
+    try:
+        with path.open("rb") as f:
+            head = f.read(len(_SQLITE_MAGIC))
+    except OSError as exc:
+        raise _reject(path, f"cannot read the results history: {exc.strerror or exc}") from None
+    if head and head != _SQLITE_MAGIC:
+        raise _reject(path, "not a workbench results history (not an SQLite database)")
+
+
+def _connect(path: Path, create: bool) -> sqlite3.Connection:
+    if path.exists():
+        if path.is_dir():
+            raise _reject(path, "is a folder, not a results history file")
+        _check_header(path)
+    elif not create:
+        raise _reject(
+            path, "no results history here (record runs with `workbench check AIRCRAFT --record`, or give --history)"
+        )
+    else:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    # mode=rw never creates a file; read-write even for readers, so that the first opener after
+    # a killed writer can roll its hot journal back
+    uri = path.resolve().as_uri() + ("?mode=rwc" if create else "?mode=rw")
+    try:
+        conn = sqlite3.connect(uri, uri=True, timeout=BUSY_TIMEOUT, isolation_level=None)
+        conn.execute("PRAGMA synchronous = FULL")
+        conn.execute("PRAGMA foreign_keys = ON")
+    except sqlite3.Error as exc:
+        raise _reject(path, f"cannot open the results history: {exc}") from None
+    return conn
+
+
+def _tables(conn: sqlite3.Connection) -> set[str]:
+    rows = conn.execute("SELECT name FROM sqlite_master WHERE type = 'table'").fetchall()
+    return {r[0] for r in rows if not r[0].startswith("sqlite_")}
+
+
+def _format(conn: sqlite3.Connection, path: Path) -> int:
+    """The file's format version; 0 for an empty file. Raises for anything not ours."""
+    try:
+        app = conn.execute("PRAGMA application_id").fetchone()[0]
+        version = conn.execute("PRAGMA user_version").fetchone()[0]
+        tables = _tables(conn)
+    except sqlite3.DatabaseError as exc:
+        raise _reject(path, f"not a readable results history ({exc})") from None
+    if app == 0 and version == 0 and not tables:
+        return 0
+    if app != APPLICATION_ID:
+        listed = ", ".join(sorted(tables)) or "none"
+        raise _reject(path, f"an SQLite database, but not a workbench results history (tables: {listed})")
+    if version > FORMAT_VERSION:
+        by = _meta(conn).get("created_by", "a newer workbench")
+        raise _reject(
+            path,
+            f"results history format {version} (written by {by}) is newer than this workbench "
+            f"{__version__} reads (format {FORMAT_VERSION}); upgrade the workbench",
+        )
+    if version < FORMAT_VERSION:
+        raise _reject(
+            path,
+            f"results history format {version} is older than this workbench reads (format {FORMAT_VERSION}) "
+            "and has no conversion; keep it with the workbench that wrote it and start a new history",
+        )
+    if not _TABLES <= tables:
+        raise _reject(path, f"damaged results history: missing tables {', '.join(sorted(_TABLES - tables))}")
+    return version
+
+
+def _meta(conn: sqlite3.Connection) -> dict[str, str]:
+    try:
+        return dict(conn.execute("SELECT key, value FROM meta").fetchall())
+    except sqlite3.Error:
+        return {}
+
+
+@contextmanager
+def _reading(path: Path) -> Iterator[sqlite3.Connection | None]:
+    """A connection to an existing history, or None when the file is empty."""
+    conn = _connect(path, create=False)
+    try:
+        yield conn if _format(conn, path) else None
+    except sqlite3.Error as exc:
+        raise _reject(path, f"cannot read the results history: {exc}") from None
+    finally:
+        conn.close()
+
+
+def check_usable(path: Path) -> None:
+    """Raise now if ``path`` exists but is no history this version can read and extend, so a
+    command fails before it writes any other output."""
+    if path.exists():
+        with _reading(path):
+            pass
+
+
+# ------------------------------------------------------------------ writing
+
+
+def _now() -> str:
+    return _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def _counts(doc: dict[str, Any]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for cond in doc.get("conditions", []):
+        for f in cond.get("findings", []):
+            counts[f["status"]] = counts.get(f["status"], 0) + 1
+    return dict(sorted(counts.items()))
+
+
+def _test_pause() -> None:
+    marker = os.environ.get(_PAUSE_VAR)
+    if marker:
+        Path(marker).write_text(str(os.getpid()))
+        time.sleep(float(os.environ.get(_PAUSE_VAR + "_SECONDS", "30")))
+
+
+def record_run(path: Path, docs: Sequence[dict[str, Any]], command: str, recorded_at: str | None = None) -> int:
+    """Append one run holding ``docs`` (results documents); returns its id."""
+    from .results import dumps  # the exact bytes `check --json` writes
+
+    if not docs:
+        raise WorkbenchError("nothing to record")
+    conn = _connect(path, create=True)
+    try:
+        conn.execute("BEGIN IMMEDIATE")  # takes the write lock now: the format check below cannot go stale
+        if _format(conn, path) == 0:
+            _create(conn)
+        cur = conn.execute(
+            "INSERT INTO runs (recorded_at, workbench_version, command) VALUES (?, ?, ?)",
+            (recorded_at or _now(), __version__, command),
+        )
+        run_id = int(cur.lastrowid or 0)
+        for doc in docs:
+            text = dumps(doc).encode("utf-8")
+            sha = hashlib.sha256(text).hexdigest()
+            conn.execute("INSERT OR IGNORE INTO documents (sha256, body) VALUES (?, ?)", (sha, zlib.compress(text, 6)))
+            conn.execute(
+                "INSERT INTO results (run_id, aircraft, input_sha256, catalogue, counts, document_sha256)"
+                " VALUES (?, ?, ?, ?, ?, ?)",
+                (
+                    run_id,
+                    doc["aircraft"],
+                    doc.get("input_sha256", ""),
+                    json.dumps(doc.get("catalogue", {}), sort_keys=True),
+                    json.dumps(_counts(doc)),
+                    sha,
+                ),
+            )
+        _test_pause()
+        conn.execute("COMMIT")
+        return run_id
+    except sqlite3.IntegrityError as exc:
+        raise WorkbenchError(f"{path}: the run was not recorded ({exc}; an aircraft given twice?)") from None
+    except sqlite3.OperationalError as exc:
+        if "locked" in str(exc) or "busy" in str(exc):
+            raise WorkbenchError(
+                f"{path}: the results history stayed locked by another run for {BUSY_TIMEOUT:g} s; nothing recorded"
+            ) from None
+        raise WorkbenchError(f"{path}: the run was not recorded ({exc})") from None
+    except sqlite3.Error as exc:
+        raise WorkbenchError(f"{path}: the run was not recorded ({exc})") from None
+    finally:
+        if conn.in_transaction:
+            conn.execute("ROLLBACK")
+        conn.close()
+
+
+def _create(conn: sqlite3.Connection) -> None:
+    """The schema, inside the caller's transaction (executescript would commit it early)."""
+    for statement in _SCHEMA.split(";"):
+        if statement.strip():
+            conn.execute(statement)
+    conn.execute(
+        "INSERT INTO meta (key, value) VALUES ('format', ?), ('created_by', ?)",
+        (str(FORMAT_VERSION), f"workbench {__version__}"),
+    )
+    conn.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+    conn.execute(f"PRAGMA user_version = {FORMAT_VERSION}")
+
+
+# ------------------------------------------------------------------ reading
+
+
+def _entries(conn: sqlite3.Connection, where: str = "", args: tuple[Any, ...] = ()) -> list[Entry]:
+    rows = conn.execute(
+        "SELECT run_id, aircraft, input_sha256, catalogue, counts, document_sha256 FROM results "
+        f"{where} ORDER BY run_id, aircraft",
+        args,
+    ).fetchall()
+    return [Entry(r[0], r[1], r[2], json.loads(r[3]), json.loads(r[4]), r[5]) for r in rows]
+
+
+def list_runs(path: Path) -> list[Run]:
+    """Every run, oldest first."""
+    with _reading(path) as conn:
+        return _runs(conn) if conn is not None else []
+
+
+def _document(conn: sqlite3.Connection, path: Path, sha: str) -> dict[str, Any]:
+    row = conn.execute("SELECT body FROM documents WHERE sha256 = ?", (sha,)).fetchone()
+    if row is None:
+        raise _reject(path, f"damaged results history: document {sha[:12]} is missing")
+    try:
+        text = zlib.decompress(row[0])
+    except zlib.error:
+        raise _reject(path, f"damaged results history: document {sha[:12]} does not decompress") from None
+    if hashlib.sha256(text).hexdigest() != sha:
+        raise _reject(path, f"damaged results history: document {sha[:12]} does not match its sha256")
+    doc: dict[str, Any] = json.loads(text)
+    return doc
+
+
+def select(path: Path, key: str, aircraft: Sequence[str]) -> tuple[dict[str, tuple[Run, dict[str, Any]]], str]:
+    """The baseline named by ``key`` for each of ``aircraft`` that has one, and what was picked.
+
+    ``last``: per aircraft, the latest run that holds it. ``<run id>``: that run.
+    ``YYYY-MM-DD``: per aircraft, the latest run recorded on or before that day (UTC).
+    Aircraft without an entry are left out; the caller decides what that means."""
+    with _reading(path) as conn:
+        runs = {r.id: r for r in _runs(conn)} if conn is not None else {}
+        if not runs:
+            raise _reject(path, "the results history holds no runs yet")
+        assert conn is not None
+        picked: dict[str, tuple[Run, dict[str, Any]]] = {}
+        for name in aircraft:
+            run_id = _pick(conn, path, key, name, runs)
+            if run_id is None:
+                continue
+            entry = next(e for e in runs[run_id].entries if e.aircraft == name)
+            picked[name] = (runs[run_id], _document(conn, path, entry.document_sha256))
+    if key.isdigit():
+        how = f"run {key}"
+    elif key == "last":
+        how = "the last run of each aircraft"
+    else:
+        how = f"the last run of each aircraft recorded on or before {key} (UTC)"
+    return picked, how
+
+
+def _runs(conn: sqlite3.Connection) -> list[Run]:
+    by_run: dict[int, list[Entry]] = {}
+    for e in _entries(conn):
+        by_run.setdefault(e.run_id, []).append(e)
+    rows = conn.execute("SELECT id, recorded_at, workbench_version, command FROM runs ORDER BY id").fetchall()
+    return [Run(r[0], r[1], r[2], r[3], tuple(by_run.get(r[0], ()))) for r in rows]
+
+
+def _pick(conn: sqlite3.Connection, path: Path, key: str, aircraft: str, runs: dict[int, Run]) -> int | None:
+    if key.isdigit():
+        if int(key) not in runs:
+            raise _reject(path, f"no run {key} in the results history (runs {min(runs)}–{max(runs)})")
+        return int(key) if any(e.aircraft == aircraft for e in runs[int(key)].entries) else None
+    # run ids grow in commit order, so the latest run is the largest id even if the clock jumped back
+    if key == "last":
+        row = conn.execute("SELECT max(run_id) FROM results WHERE aircraft = ?", (aircraft,)).fetchone()
+    elif _DATE.match(key):
+        try:
+            _dt.date.fromisoformat(key)
+        except ValueError:
+            raise WorkbenchError(f"--baseline {key}: not a calendar date (YYYY-MM-DD)") from None
+        row = conn.execute(
+            "SELECT max(r.run_id) FROM results r JOIN runs u ON u.id = r.run_id"
+            " WHERE r.aircraft = ? AND u.recorded_at <= ?",
+            (aircraft, f"{key}T23:59:59Z"),
+        ).fetchone()
+    else:
+        raise WorkbenchError(f"--baseline {key}: not a history entry (last, a run id, or a date YYYY-MM-DD)")
+    return None if row is None or row[0] is None else int(row[0])
