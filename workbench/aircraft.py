@@ -31,7 +31,7 @@ from pydantic import (
 )
 
 from . import atmosphere
-from .blocks import Controls, Engine, EngineOut, Limits, Speeds, merge
+from .blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from .errors import InputError
 from .state_space import StateSpace
 from .units import G0, UnitParseError, to_internal
@@ -314,6 +314,7 @@ class ConditionModel(_Strict):
     aero: Aero | None = None
     dimensional: Dimensional | None = None
     state_space: StateSpace | None = None
+    nonlinear_roll: NonlinearRoll | None = None
     controls: Controls | None = None
     engines: list[Engine] | None = None
     engine_out: EngineOut | None = None
@@ -465,6 +466,7 @@ class FlightCondition:
     dimensional: dict[str, Any] | None
     description: str | None = None
     state_space: StateSpace | None = None
+    nonlinear_roll: NonlinearRoll | None = None
     source: str | None = None
     required_level: int = 1  # MIL-F-8785C 3.1.10: 1 normally, 2 or 3 for failure states
     controls: Controls | None = None
@@ -699,6 +701,7 @@ def _resolve_condition(c: ConditionModel, estimated_paths: list[str], path: str)
         aero=aero,
         dimensional=dim,
         state_space=c.state_space,
+        nonlinear_roll=c.nonlinear_roll,
         description=c.description,
         source=c.source,
         required_level=c.required_level,

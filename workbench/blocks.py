@@ -29,7 +29,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, mo
 
 from .units import UnitParseError, to_internal
 
-__all__ = ["Controls", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits", "BLOCKS", "merge"]
+__all__ = ["NonlinearRoll", "Controls", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits", "BLOCKS", "merge"]
 
 
 def _q(default: str, internal: str | None = None, *, positive: bool = False, nonnegative: bool = False):
@@ -174,6 +174,26 @@ class Limits(_Strict):
         if v <= 1:
             raise ValueError("the limit load factor must exceed 1 g")
         return v
+
+
+class NonlinearRoll(_Strict):
+    """A bank-angle history after a full-aileron step from a nonlinear simulation (JSBSim),
+    kept beside the linear prediction for the roll-performance cross-check."""
+
+    source: str
+    aileron: PosAngle  # the step, deg in the file
+    t: list[float]  # s, increasing from 0
+    phi: list[float]  # rad, bank change from the trim
+
+    @model_validator(mode="after")
+    def _history(self) -> NonlinearRoll:
+        if len(self.t) != len(self.phi) or len(self.t) < 2:
+            raise ValueError("t and phi must be lists of the same length (two samples at least)")
+        if self.t[0] != 0 or any(b <= a for a, b in zip(self.t, self.t[1:], strict=False)):
+            raise ValueError("t must start at 0 and increase")
+        if not all(math.isfinite(x) for x in (*self.t, *self.phi)):
+            raise ValueError("t and phi must be finite numbers")
+        return self
 
 
 #: the optional blocks and their models; engines is a list

@@ -224,8 +224,11 @@ def _vmc_for(kind: str, wings_level: bool = False) -> Fn:
 
             assert limit is not None
             v_low = 0.2 * model.V
-            bank = 0.0 if wings_level else eo["bank"]
-            cache[key] = vmc(fc, model, engine, eo["factor"], bank, quantity, limit, v_low)
+            # the bank toward the live engine (up to bank_max) that gives the lowest speed:
+            # usually the largest, but not when the rudder's side force dominates the balance
+            banks = [0.0] if wings_level else [eo["bank"] * k / 10 for k in range(10, -1, -1)]
+            speeds = [vmc(fc, model, engine, eo["factor"], b, quantity, limit, v_low) for b in banks]
+            cache[key] = None if None in speeds else min(v for v in speeds if v is not None)
         v = cache[key]
         if v is None:
             raise _MissingError(
