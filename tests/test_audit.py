@@ -48,7 +48,9 @@ def _finding(d: dict, cond: str, rid: str) -> dict:
 
 
 def _audit(baseline_doc: dict, current: dict, tolerance: float = 0.05) -> dict:
-    return audit_document(Baseline("edited.json", "edited.json", {baseline_doc["aircraft"]: baseline_doc}), [current], tolerance)
+    return audit_document(
+        Baseline("edited.json", "edited.json", {baseline_doc["aircraft"]: baseline_doc}), [current], tolerance
+    )
 
 
 def _row(audit: dict, cond: str, rid: str) -> dict:
@@ -80,8 +82,17 @@ PITCH_DAMPING_CUT = (("M_q: -0.694", "M_q: -0.01"), ("Cm_q: -10.0", "Cm_q: -0.1"
 
 
 def _f(status: str, level: int | None = 1, margin: float | None = 0.3, grading: str = "levels", **kw) -> dict:
-    return {"requirement": "R", "status": status, "level": level, "margin": margin, "value": 1.0, "grading": grading,
-            "required_level": 1 if grading == "levels" else None, "reason": kw.get("reason")}
+    return {
+        "requirement": "R",
+        "status": status,
+        "level": level,
+        "margin": margin,
+        "value": kw.get("value", 1.0),
+        "grading": grading,
+        "required_level": 1 if grading == "levels" else None,
+        "reason": kw.get("reason"),
+        **({"value_note": kw["value_note"]} if "value_note" in kw else {}),
+    }
 
 
 TRANSITIONS = [
@@ -116,6 +127,22 @@ TRANSITIONS = [
     (_f("pass", 1, 0.20), _f("pass", 1, 0.30), 0.05, "improved", False),
     (_f("pass", 1, None), _f("pass", 1, 0.1), 0.05, "unchanged", False),  # no margin to compare
     (_f("pass", 1, 0.3), _f("pass", 1, 0.3), 0.05, "unchanged", False),
+    # an infinite value (a convergent spiral) is infinitely inside a minimum time to double
+    (
+        _f("pass", 1, None, value=None, value_note="infinite (convergent)"),
+        _f("pass", 1, 1.9),
+        0.05,
+        "margin-reduced",
+        True,
+    ),
+    (_f("pass", 1, 1.9), _f("pass", 1, None, value=None, value_note="infinite (convergent)"), 0.05, "improved", False),
+    (
+        _f("pass", 1, None, value=None, value_note="infinite"),
+        _f("pass", 1, None, value=None, value_note="infinite"),
+        0.05,
+        "unchanged",
+        False,
+    ),
 ]
 
 
@@ -334,8 +361,12 @@ def test_unchanged_data_exits_0_without_failures(tmp_path, baseline_file, capsys
     assert set(cases) == expected and len(cases) == 116
     assert not [n for n, r in cases.items() if isinstance(r, Failure)]
     skipped = {n for n, r in cases.items() if isinstance(r, Skipped)}
-    unevaluated = {f"nt-33a/{c['id']}/{f['requirement']}" for c in base["conditions"] for f in c["findings"]
-                   if f["status"] in ("not-evaluated", "not-applicable")}
+    unevaluated = {
+        f"nt-33a/{c['id']}/{f['requirement']}"
+        for c in base["conditions"]
+        for f in c["findings"]
+        if f["status"] in ("not-evaluated", "not-applicable")
+    }
     assert skipped == unevaluated
     assert json.loads(out["json"].read_text())["summary"]["classes"]["unchanged"] == 116
     assert _html_rows(out["html"]).rows == []
@@ -348,12 +379,19 @@ def test_degraded_yaw_damping_exits_1_naming_condition_and_paragraph(tmp_path, b
     assert _run_audit(str(plane), baseline_file, out) == 1
     cases = _junit(out["junit"])
     failed = {n: r for n, r in cases.items() if isinstance(r, Failure)}
-    assert set(failed) == {
-        "nt-33a/FC1/MIL-F-8785C 3.3.1.1",
-        "nt-33a/FC1/MIL-STD-1797A 4.6.1.1",
-        "nt-33a/FC1-ND/MIL-F-8785C 3.3.1.1",
-        "nt-33a/FC1-ND/MIL-STD-1797A 4.6.1.1",
+    # less yaw damping: the Dutch roll loses a Level, and the spiral turns divergent (still Level 1:
+    # margin from infinite to finite)
+    assert {n: r.type for n, r in failed.items()} == {
+        "nt-33a/FC1/MIL-F-8785C 3.3.1.1": "regressed",
+        "nt-33a/FC1/MIL-STD-1797A 4.6.1.1": "regressed",
+        "nt-33a/FC1-ND/MIL-F-8785C 3.3.1.1": "regressed",
+        "nt-33a/FC1-ND/MIL-STD-1797A 4.6.1.1": "regressed",
+        "nt-33a/FC1/MIL-F-8785C 3.3.1.3": "margin-reduced",
+        "nt-33a/FC1/MIL-STD-1797A 4.5.1.2": "margin-reduced",
+        "nt-33a/FC1-ND/MIL-F-8785C 3.3.1.3": "margin-reduced",
+        "nt-33a/FC1-ND/MIL-STD-1797A 4.5.1.2": "margin-reduced",
     }
+    assert "spiral.time_to_double ∞ -> " in failed["nt-33a/FC1/MIL-F-8785C 3.3.1.3"].message
     msg = failed["nt-33a/FC1/MIL-F-8785C 3.3.1.1"].message
     # old and new value, Level and margin, all from the two results documents
     base = _finding(json.loads(baseline_file.read_text()), "FC1", DUTCH_ROLL)
@@ -443,7 +481,11 @@ BROKEN = [
     ("empty list", lambda b: "[]", "an empty list"),
     ("list of junk", lambda b: "[1, 2]", "[0]: not a results document"),
     ("no conditions", lambda b: _results_text(b, _no_conditions), "missing key 'conditions'"),
-    ("missing status", lambda b: _results_text(b, _drop_status), "conditions[1] (FC1-ND): findings[3]: missing key 'status'"),
+    (
+        "missing status",
+        lambda b: _results_text(b, _drop_status),
+        "conditions[1] (FC1-ND): findings[3]: missing key 'status'",
+    ),
     ("bad status", lambda b: _results_text(b, _bad_status), "status 'passed' is not one of pass, fail"),
     ("bad level", lambda b: _results_text(b, _bad_level), "level 7 is not 1, 2, 3 or null"),
     ("margin as text", lambda b: _results_text(b, _margin_text), "'margin' should be int/float/NoneType, not a string"),
@@ -490,7 +532,10 @@ def test_broken_baseline_from_the_shell_has_no_traceback(tmp_path):
     junit = tmp_path / "out.xml"
     proc = subprocess.run(
         [sys.executable, "-m", "workbench", "audit", "nt-33a", "--baseline", str(bad), "--junit", str(junit)],
-        capture_output=True, text=True, cwd=tmp_path, env=dict(os.environ, PYTHONPATH=str(ROOT)),
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=dict(os.environ, PYTHONPATH=str(ROOT)),
     )
     assert proc.returncode == 2 and proc.stdout == ""
     assert proc.stderr == f"error: {bad}: not a results document: conditions[0] (FC1): missing key 'metrics'\n"
@@ -523,3 +568,31 @@ def test_hostile_names_are_escaped(doc):
     assert f'nt-33a/<script>alert("x")</script>&/{DUTCH_ROLL}' in names
     html = render_audit_html(a)
     assert "<script>alert" not in html and "&lt;script&gt;alert" in html
+
+
+def test_nightly_workflow_runs_against_the_embedded_database(tmp_path, monkeypatch, capsys):
+    """docs/nightly-audit.yml: its seed and audit steps, run as written, give JUnit and HTML."""
+    import shlex
+
+    import yaml
+
+    flow = yaml.safe_load((ROOT / "docs" / "nightly-audit.yml").read_text())
+    triggers = flow.get("on", flow.get(True))  # YAML 1.1 reads a bare `on` as true
+    assert triggers["schedule"][0]["cron"] == "0 2 * * *"
+    steps = {s.get("name"): s for s in flow["jobs"]["audit"]["steps"]}
+    audit_cmd = shlex.split(steps["Audit against last night"]["run"])
+    assert audit_cmd[:2] == ["workbench", "audit"] and "--junit" in audit_cmd and "--html" in audit_cmd
+    assert (
+        'for f in aircraft_db/*.yaml; do workbench check "$f" --record'
+        in steps["Seed the history (first night only)"]["run"]
+    )
+    assert steps["Publish the JUnit results"]["with"]["report_paths"] == audit_cmd[audit_cmd.index("--junit") + 1]
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("WORKBENCH_HISTORY", raising=False)
+    for f in sorted(DB.glob("*.yaml")):  # the seed step
+        assert main(["check", str(f), "--record"]) == 0
+    assert main(audit_cmd[1:]) == 0
+    cases = _junit(tmp_path / "reports" / "audit.xml")
+    assert len(cases) > 2000 and not any(isinstance(r, Failure) for r in cases.values())
+    assert (tmp_path / "reports" / "audit.html").is_file()
+    assert "input files and catalogue as in the baseline" in capsys.readouterr().out

@@ -19,7 +19,8 @@ applicable -> not-applicable is ``removed``. The audit fails (exit 1) on every
 ``removed`` one that applied in the baseline (pass, fail or not evaluated); ``new``,
 ``improved`` and ``unchanged`` never fail it. The margin is the results document's (signed
 distance to the required Level's boundary, normalised by the limit), so the tolerance is a
-fraction of the limit.
+fraction of the limit; an infinite value (a convergent mode's time to double) that passes is
+infinitely inside its limit, so a spiral turning divergent within Level 1 is margin-reduced.
 
 Outputs (all deterministic: the same inputs and baseline give byte-identical files): the
 audit document (JSON), JUnit XML (one test case per condition x requirement) and an HTML
@@ -47,13 +48,18 @@ __all__ = [
     "Baseline",
     "audit_document",
     "baseline_from_documents",
+    "change_text",
     "classify",
     "console_summary",
+    "counts_as_regression",
     "exit_code",
     "junit_xml",
     "load_baseline_file",
+    "margin_of",
     "render_audit_html",
+    "severity_key",
     "validate_results",
+    "verdict",
 ]
 
 CLASSES = ("regressed", "became-not-evaluated", "removed", "margin-reduced", "new", "improved", "unchanged")
@@ -245,16 +251,33 @@ def classify(old: dict[str, Any] | None, new: dict[str, Any] | None, tolerance: 
         return "improved", "Level better" if levels and _level_rank(new) < _level_rank(old) else "fail -> pass"
     delta = _margin_delta(old, new)
     if delta is not None and delta < -tolerance:
-        return "margin-reduced", f"margin down by {-delta:.3g} (tolerance {tolerance:g})"
+        return "margin-reduced", f"margin down {_by(delta)} (tolerance {tolerance:g})"
     if delta is not None and delta > tolerance:
-        return "improved", f"margin up by {delta:.3g} (tolerance {tolerance:g})"
+        return "improved", f"margin up {_by(delta)} (tolerance {tolerance:g})"
     return "unchanged", "same verdict" + ("" if delta is None else f", margin within {tolerance:g}")
 
 
-def _margin_delta(old: dict[str, Any] | None, new: dict[str, Any] | None) -> float | None:
-    if old is None or new is None or old.get("margin") is None or new.get("margin") is None:
+def _by(delta: float) -> str:
+    return f"by {abs(delta):.3g}" if math.isfinite(delta) else ("from ∞" if delta < 0 else "to ∞")
+
+
+def margin_of(f: dict[str, Any] | None) -> float | None:
+    """The finding's margin; an infinite value (a convergent mode's time to double) that
+    passes is infinitely inside its limit, one that fails infinitely outside."""
+    if f is None or f["status"] not in EVALUATED:
         return None
-    return float(new["margin"]) - float(old["margin"])
+    if f.get("margin") is not None:
+        return float(f["margin"])
+    if f.get("value") is None and f.get("value_note"):
+        return math.inf if f["status"] == "pass" else -math.inf
+    return None
+
+
+def _margin_delta(old: dict[str, Any] | None, new: dict[str, Any] | None) -> float | None:
+    a, b = margin_of(old), margin_of(new)
+    if a is None or b is None:
+        return None
+    return 0.0 if a == b else b - a  # inf - inf is no change, not nan
 
 
 def counts_as_regression(cls: str, old: dict[str, Any] | None) -> bool:
@@ -360,7 +383,7 @@ def _finding_row(
         "class": cls,
         "counts": counts_as_regression(cls, old),
         "why": why,
-        "margin_change": None if (d := _margin_delta(old, new)) is None else float(f"{d:.4g}"),
+        "margin_change": None if (d := _margin_delta(old, new)) is None or not math.isfinite(d) else float(f"{d:.4g}"),
         "before": _snapshot(old),
         "after": _snapshot(new),
     }
@@ -462,6 +485,11 @@ def _value_text(s: dict[str, Any] | None) -> str:
     return _fmt(s["value"]) + (f" {unit}" if unit and unit != "dimensionless" else "")
 
 
+def _margin_text(s: dict[str, Any] | None) -> str:
+    m = margin_of(s)
+    return "–" if m is None else ("∞" if m == math.inf else "−∞" if m == -math.inf else _fmt(m))
+
+
 def change_text(row: dict[str, Any]) -> str:
     """One line: what changed in a finding, old -> new (status/Level, value, margin)."""
     b, a = row["before"], row["after"]
@@ -469,7 +497,7 @@ def change_text(row: dict[str, Any]) -> str:
     parts = [f"{verdict(b)} -> {verdict(a)}"]
     if (b and b["status"] in EVALUATED) or (a and a["status"] in EVALUATED):
         parts.append(f"{metric} {_value_text(b)} -> {_value_text(a)}")
-        parts.append(f"margin {_fmt((b or {}).get('margin'))} -> {_fmt((a or {}).get('margin'))}")
+        parts.append(f"margin {_margin_text(b)} -> {_margin_text(a)}")
     reason = (a or {}).get("reason") if row["class"] != "removed" else None
     if reason:
         parts.append(reason)
@@ -506,12 +534,12 @@ def console_summary(audit: dict[str, Any], limit: int = 20) -> str:
     s = audit["summary"]
     head = audit["audit"]
     tol = head["tolerance"]
+    tol_text = "inf (margins not compared)" if tol is None else format(tol, "g")
     lines = [
         f"audit of {len(head['aircraft'])} aircraft against {head['baseline']['description']}: "
-        f"{s['findings']} findings compared (margin tolerance {'none' if tol is None else format(tol, 'g')})"
+        f"{s['findings']} findings compared (margin tolerance {tol_text})"
     ]
-    for inp in audit["inputs"]:
-        lines.append("  " + _inputs_text(inp))
+    lines.extend("  " + line for line in _inputs_lines(audit["inputs"]))
     lines.append("  " + " · ".join(f"{c} {s['classes'][c]}" for c in CLASSES))
     changed = sorted((r for r in audit["findings"] if r["class"] != "unchanged"), key=severity_key)
     shown = [r for r in changed if r["counts"]] + [r for r in changed if not r["counts"]][:limit]
@@ -528,13 +556,50 @@ def console_summary(audit: dict[str, Any], limit: int = 20) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _inputs_text(inp: dict[str, Any]) -> str:
+def _inputs_lines(inputs: list[dict[str, Any]]) -> list[str]:
+    """The baseline runs used, and only the aircraft whose inputs changed (a nightly audit
+    of an unchanged database stays short)."""
+    runs = sorted({i["baseline_run"]["run"] for i in inputs if i.get("baseline_run")})
+    when = {i["baseline_run"]["run"]: i["baseline_run"]["recorded_at"] for i in inputs if i.get("baseline_run")}
+    lines = []
+    if len(runs) == 1:
+        lines.append(f"baseline run {runs[0]}, recorded {when[runs[0]]}")
+    elif runs:
+        lines.append(f"baseline runs {_ranges(runs)}, recorded {min(when.values())} to {max(when.values())}")
+    quiet = 0
+    for inp in inputs:
+        text = _inputs_text(inp, with_run=False)
+        if inp["in_baseline"] and not inp["input_changed"] and not inp["catalogue_changes"]:
+            quiet += 1
+        else:
+            lines.append(text)
+    if quiet:
+        lines.append(
+            f"{quiet} aircraft with the baseline's input file and catalogue"
+            if quiet < len(inputs)
+            else "input files and catalogue as in the baseline"
+        )
+    return lines
+
+
+def _ranges(ids: list[int]) -> str:
+    """1, 2, 3, 5 -> '1-3, 5'."""
+    spans: list[list[int]] = []
+    for i in ids:
+        if spans and i == spans[-1][1] + 1:
+            spans[-1][1] = i
+        else:
+            spans.append([i, i])
+    return ", ".join(str(a) if a == b else f"{a}–{b}" for a, b in spans)
+
+
+def _inputs_text(inp: dict[str, Any], with_run: bool = True) -> str:
     name = inp["aircraft"]
     if not inp["in_baseline"]:
         return f"{name}: not in the baseline (every finding is new)"
     bits = []
     run = inp.get("baseline_run")
-    if run:
+    if run and with_run:
         bits.append(f"baseline run {run['run']} of {run['recorded_at']}")
     sha = inp["input_sha256"]
     bits.append(
@@ -565,7 +630,7 @@ def junit_xml(audit: dict[str, Any]) -> str:
         props = ET.SubElement(suite, "properties")
         ET.SubElement(props, "property", name="baseline", value=audit["audit"]["baseline"]["description"])
         tol = audit["audit"]["tolerance"]
-        ET.SubElement(props, "property", name="tolerance", value="none" if tol is None else format(tol, "g"))
+        ET.SubElement(props, "property", name="tolerance", value="inf" if tol is None else format(tol, "g"))
         counts = {"tests": len(rows), "failures": 0, "skipped": 0}
         for r in rows:
             case = ET.SubElement(suite, "testcase", classname=name, name=_case_name(r), time="0")
@@ -613,7 +678,7 @@ def _failure_detail(row: dict[str, Any]) -> str:
             lines.append(f"{label}: absent")
             continue
         lines.append(
-            f"{label}: {verdict(s)}; {s.get('metric') or 'value'} = {_value_text(s)}; margin {_fmt(s.get('margin'))}"
+            f"{label}: {verdict(s)}; {s.get('metric') or 'value'} = {_value_text(s)}; margin {_margin_text(s)}"
             + (f"; {s['reason']}" if s.get("reason") else "")
         )
     return "\n".join(lines)
@@ -654,6 +719,8 @@ def render_audit_html(audit: dict[str, Any], report_link: str = "") -> str:
                 "badge": _BADGE[r["class"]],
                 "before_text": _value_text(r["before"]),
                 "after_text": _value_text(r["after"]),
+                "before_margin": _margin_text(r["before"]),
+                "after_margin": _margin_text(r["after"]),
                 "before_cell": _cell(r["before"]),
                 "after_cell": _cell(r["after"]),
             }

@@ -29,7 +29,10 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, mo
 
 from .units import UnitParseError, to_internal
 
-__all__ = ["NonlinearRoll", "Controls", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits", "BLOCKS", "merge"]
+__all__ = [
+    "NonlinearRoll", "Controls", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits",
+    "BLOCKS", "merge",
+]
 
 
 def _q(default: str, internal: str | None = None, *, positive: bool = False, nonnegative: bool = False):

@@ -212,6 +212,7 @@ def check_cmd(
         _history_usable(history_path)
     ac = resolve_aircraft(aircraft)
     doc = results_document(ac, catalogue=_catalogue(catalogue_dir))
+    note = _record([doc], "check", history_path) if record else None  # a failed record leaves no JSON behind
     if json_out:
         write_json(doc, json_out)
         counts: dict[str, int] = {}
@@ -224,8 +225,8 @@ def check_cmd(
         click.echo(f"wrote {json_out}: {len(doc['conditions'])} conditions; findings: {summary or 'none'}")
     else:
         click.echo(dumps(doc), nl=False)
-    if record:  # stdout may carry the JSON: the note goes to stderr then
-        click.echo(_record([doc], "check", history_path), err=not json_out)
+    if note:  # stdout may carry the JSON: the note goes to stderr then
+        click.echo(note, err=not json_out)
 
 
 # ------------------------------------------------------------------------ audit
@@ -291,13 +292,14 @@ def audit_cmd(
         (html_out, lambda: audit.render_audit_html(doc)),
     ]
     texts = [(path, make()) for path, make in outputs if path]  # rendered before any file is written
+    note = _record(docs, "audit", history_path) if record else None
     for path, text in texts:
         _write_atomic(path, text)
     click.echo(audit.console_summary(doc), nl=False)
     for path, _text in texts:
         click.echo(f"wrote {path}")
-    if record:
-        click.echo(_record(docs, "audit", history_path))
+    if note:
+        click.echo(note)
     return audit.exit_code(doc)
 
 
@@ -319,15 +321,29 @@ def _write_atomic(path: str, text: str) -> None:
     from pathlib import Path
 
     p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    if p.exists() and not p.is_file():  # /dev/stdout, a fifo: renaming over it would replace the device
+        with p.open("w", encoding="utf-8") as f:
+            f.write(text)
+        return
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    except OSError as exc:
+        raise WorkbenchError(f"{path}: cannot write ({exc.strerror or exc})") from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; CI artifacts and web folders need the usual mode
         os.replace(tmp, p)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 @cli.command("history")
@@ -365,6 +381,7 @@ def history_cmd(history_path: str | None) -> None:
         shown = ", ".join(names) if len(names) <= 3 else f"{len(names)} aircraft ({', '.join(names[:2])}, …)"
         inputs = run.entries[0].input_sha256[:12] if len(run.entries) == 1 else f"{len(run.entries)} files"
         cats = sorted({f"{d} {h[:8]}" for e in run.entries for d, h in e.catalogue.items()})
+        shown_cats = "; ".join(cats) if len(run.entries) == 1 else f"{len(cats)} documents"
         table.add_row(
             str(run.id),
             run.recorded_at,
@@ -373,7 +390,7 @@ def history_cmd(history_path: str | None) -> None:
             shown,
             *(str(totals.get(k, 0)) for k in ("pass", "fail", "not-evaluated", "not-applicable")),
             inputs,
-            "; ".join(cats),
+            shown_cats,
         )
     _console().print(table)
     click.echo(f"{len(runs)} runs in {path}")
@@ -613,3 +630,4 @@ def main(argv: list[str] | None = None) -> int:
 
 def entry() -> None:
     sys.exit(main())
+from . import cli_jsbsim  # noqa: E402, F401  (registers `import-jsbsim`)

@@ -68,7 +68,7 @@ _PAUSE_VAR = "WORKBENCH_TEST_HISTORY_PAUSE"
 _SQLITE_MAGIC = b"SQLite format 3\x00"
 _DATE = re.compile(r"^\d{4}-\d{2}-\d{2}$")
 
-_SCHEMA = """
+_SCHEMA = """  -- split into statements at each semicolon: comments must hold none
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE runs (
   id INTEGER PRIMARY KEY AUTOINCREMENT,
@@ -297,8 +297,11 @@ def record_run(path: Path, docs: Sequence[dict[str, Any]], command: str, recorde
     except sqlite3.Error as exc:
         raise WorkbenchError(f"{path}: the run was not recorded ({exc})") from None
     finally:
-        if conn.in_transaction:
-            conn.execute("ROLLBACK")
+        try:
+            if conn.in_transaction:
+                conn.execute("ROLLBACK")
+        except sqlite3.Error:
+            pass  # the journal is rolled back by the next opener; the first error is the one to report
         conn.close()
 
 
@@ -318,11 +321,10 @@ def _create(conn: sqlite3.Connection) -> None:
 # ------------------------------------------------------------------ reading
 
 
-def _entries(conn: sqlite3.Connection, where: str = "", args: tuple[Any, ...] = ()) -> list[Entry]:
+def _entries(conn: sqlite3.Connection) -> list[Entry]:
     rows = conn.execute(
-        "SELECT run_id, aircraft, input_sha256, catalogue, counts, document_sha256 FROM results "
-        f"{where} ORDER BY run_id, aircraft",
-        args,
+        "SELECT run_id, aircraft, input_sha256, catalogue, counts, document_sha256 FROM results"
+        " ORDER BY run_id, aircraft"
     ).fetchall()
     return [Entry(r[0], r[1], r[2], json.loads(r[3]), json.loads(r[4]), r[5]) for r in rows]
 

@@ -370,7 +370,11 @@ def _condition(fdm, p: Point, facts: dict[str, Any], jsbsim, roll: bool) -> Impo
     inertia = {k: fdm[f"inertia/{k.lower()}-slugs_ft2"] for k in ("Ixx", "Iyy", "Izz", "Ixz")}
     states, state_units, jnames, A, B = _linearize(fdm, jsbsim)
     fdm.suspend_integration()
-    inputs, input_units, controls, notes = [], [], {}, []
+    inputs: list[str] = []
+    input_units: list[str] = []
+    controls: dict[str, dict[str, Any]] = {}
+    notes: list[str] = []
+    aileron_max = None
     for j, name in enumerate(jnames):
         ours, cmd, candidates = INPUTS.get(name, (name.lower(), None, ()))
         if cmd is None:
@@ -387,6 +391,8 @@ def _condition(fdm, p: Point, facts: dict[str, Any], jsbsim, roll: bool) -> Impo
             controls["elevator"] = {"max_up": abs(min(lo, hi)), "max_down": abs(max(lo, hi)), "property": pos}
         else:
             controls[ours] = {"max": abs(gain), "property": pos}
+            if ours == "aileron":
+                aileron_max = abs(gain)
         if abs(abs(lo) - abs(hi)) > 1e-3 * abs(gain):
             notes.append(
                 f"{ours}: {pos} moves {math.degrees(lo):.3g} / {math.degrees(hi):.3g} deg at full command; "
@@ -394,8 +400,8 @@ def _condition(fdm, p: Point, facts: dict[str, Any], jsbsim, roll: bool) -> Impo
             )
     engines = _engines(fdm, Path(facts["path"]))
     roll_data = None
-    if roll and "aileron" in controls:
-        roll_data = nonlinear_roll(fdm, controls["aileron"]["max"])
+    if roll and aileron_max is not None:
+        roll_data = nonlinear_roll(fdm, aileron_max)
     return ImportedCondition(
         p, trim, inertia, states, state_units, inputs, input_units, A, B, controls, engines, roll_data, notes
     )
@@ -518,6 +524,7 @@ def guess_class(weight: float) -> str:
 
 
 def aircraft_yaml(
+    aircraft_id: str,
     model: str,
     facts: dict[str, Any],
     conditions: list[ImportedCondition],
@@ -531,7 +538,7 @@ def aircraft_yaml(
         f"# Imported from JSBSim {facts['version']} model {model!r} by the flying-qualities workbench:",
         f"#   {command}",
         "# Trimmed straight and level (do_simple_trim 1) and linearized with FGLinearization.",
-        f"id: {_quote(model.lower())}",
+        f"id: {_quote(aircraft_id)}",
         f"name: {_quote(str(facts['name']) + ' (JSBSim)')}",
         f"class: {klass}",
         f"basis: [{', '.join(_quote(b) for b in basis)}]",
