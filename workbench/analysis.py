@@ -35,7 +35,7 @@ class ConditionAnalysis:
         for axis in AXES:
             if axis in self.models:
                 out.extend(self.models[axis].assumptions)
-        return tuple(out)
+        return tuple(dict.fromkeys(out))  # a coupled state space states its assumptions once per axis
 
     def mode(self, name: str):
         for ms in self.modes.values():

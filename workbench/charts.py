@@ -281,6 +281,12 @@ def roll_history_chart(history: dict[str, Any], marks: list[tuple[float, float, 
     t = history["t"]["value"]
     phi = [abs(x) for x in history["phi"]["value"]]
     ax.plot(t, phi, color=POINT["color"], lw=1.6, label="|φ| (linear model)")
+    nl = history.get("nonlinear")
+    if nl:
+        ax.plot(
+            nl["t"]["value"], [abs(x) for x in nl["phi"]["value"]], color="#333", lw=1.2, ls="--",
+            label="|φ| (nonlinear simulation)", gid="nonlinear",
+        )
     for time, bank, level in marks:
         ax.plot(
             [time],

@@ -69,7 +69,12 @@ def import_jsbsim_cmd(
     ids = [p.id for p in points]
     if len(set(ids)) != len(ids):
         raise WorkbenchError("--speed: the same speed is given twice")
-    facts, conditions = import_conditions(model, points, root, roll=nonlinear_roll)
+    try:
+        facts, conditions = import_conditions(model, points, root, roll=nonlinear_roll)
+    except WorkbenchError:
+        raise
+    except Exception as exc:  # JSBSim's own exceptions: a message, not a traceback
+        raise WorkbenchError(f"JSBSim failed on {model}: {exc.__class__.__name__}: {exc}") from None
     if klass is None:
         klass = guess_class(conditions[0].trim["weight"])
         click.echo(f"warning: no --class given; Class {klass} assumed from the weight (MIL-F-8785C 1.3)", err=True)

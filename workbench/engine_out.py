@@ -49,19 +49,30 @@ def engine_moment(engine: Engine, V: float, drag_yaw_factor: float) -> float:
     return engine.y * engine.thrust_at(V) * (1.0 + drag_yaw_factor)
 
 
-def _moment_rows(fc: FlightCondition, model: LinearModel, N_body: float) -> np.ndarray:
-    """[beta_dot, p_dot, r_dot] forcing of a body-axis yawing moment (stability axes)."""
+def _moment_rows(fc: FlightCondition, model: LinearModel, N_body: float, L_body: float = 0.0) -> np.ndarray:
+    """[beta_dot, p_dot, r_dot] forcing of body-axis rolling and yawing moments (stability axes)."""
     assert fc.inertia is not None
     i = fc.inertia.rotated(fc.alpha0, "stability")
     s, c = math.sin(fc.alpha0), math.cos(fc.alpha0)
-    L_s, N_s = s * N_body, c * N_body
+    L_s, N_s = c * L_body + s * N_body, c * N_body - s * L_body
     J = np.array([[i.Ixx, -i.Ixz], [-i.Ixz, i.Izz]])
     pdot, rdot = np.linalg.solve(J, [L_s, N_s])
     return np.array([0.0, pdot, rdot])
 
 
-def trim(fc: FlightCondition, model: LinearModel, N_body: float, phi: float, V: float | None = None) -> Trim:
-    """Sideslip, aileron and rudder for steady straight flight at bank ``phi`` and speed V."""
+def trim(
+    fc: FlightCondition,
+    model: LinearModel,
+    N_body: float,
+    phi: float,
+    V: float | None = None,
+    L_body: float = 0.0,
+    Y_body: float = 0.0,
+) -> Trim:
+    """Sideslip, aileron and rudder for steady straight flight at bank ``phi`` and speed V
+    with a body-axis yawing moment ``N_body`` (lbf ft) from the failure; ``L_body`` and
+    ``Y_body`` (rolling moment, side force) are there for a simulator's measured changes
+    (propeller torque and side force), which the engine data of the file do not give."""
     V0 = model.V
     V = V0 if V is None else V
     k = (V / V0) ** 2  # aerodynamic forces and moments at constant density
@@ -69,9 +80,9 @@ def trim(fc: FlightCondition, model: LinearModel, N_body: float, phi: float, V: 
     # rows beta_dot (multiplied by V: forces per unit mass), p_dot, r_dot
     M = np.zeros((3, 3))
     rhs = np.zeros(3)
-    f = _moment_rows(fc, model, N_body)
+    f = _moment_rows(fc, model, N_body, L_body)
     M[0] = V0 * k * np.array([A[0, 0], B[0, 0], B[0, 1]])
-    rhs[0] = -(A[0, 3] * V0) * phi  # gravity: g cos(theta0) phi, independent of speed
+    rhs[0] = -(A[0, 3] * V0) * phi - Y_body / fc.mass  # gravity: g cos(theta0) phi, independent of speed
     for r in (1, 2):
         M[r] = k * np.array([A[r, 0], B[r, 0], B[r, 1]])
         rhs[r] = -k * A[r, 3] * phi - f[r]

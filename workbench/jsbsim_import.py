@@ -318,17 +318,19 @@ def nonlinear_roll(fdm, gain: float, duration: float = 8.0, dt: float = 0.05) ->
     phi0 = fdm["attitude/phi-rad"]
     fdm["fcs/aileron-cmd-norm"] = 1.0
     t0 = fdm["simulation/sim-time-sec"]
-    times, phis = [0.0], [0.0]
+    times, phis = [0.0], [phi0]
     next_sample = dt
     while fdm["simulation/sim-time-sec"] - t0 < duration - 1e-9:
         fdm.run()
         t = fdm["simulation/sim-time-sec"] - t0
         if t >= next_sample - 1e-9:
             times.append(round(next_sample, 6))
-            phis.append(fdm["attitude/phi-rad"] - phi0)
+            phis.append(fdm["attitude/phi-rad"])
             next_sample += dt
     fdm["fcs/aileron-cmd-norm"] = base
-    return {"aileron": gain, "t": times, "phi": phis}
+    # phi is an Euler angle wrapping at 180 deg: unwrap it to the bank change
+    change = np.unwrap(np.asarray(phis)) - phi0
+    return {"aileron": gain, "t": times, "phi": [float(x) for x in change]}
 
 
 def import_conditions(
@@ -410,6 +412,9 @@ def _condition(fdm, p: Point, facts: dict[str, Any], jsbsim, roll: bool) -> Impo
 # -------------------------------------------------------------- engine out
 
 
+PROPULSION_LOADS = ("forces/fby-prop-lbs", "moments/l-prop-lbsft", "moments/n-prop-lbsft")
+
+
 @dataclass(frozen=True)
 class EngineOutTrim:
     """JSBSim's own steady straight flight with one engine failed (zero sideslip)."""
@@ -421,6 +426,9 @@ class EngineOutTrim:
     thrust_live: float  # lbf, the live engine's thrust (throttle as trimmed with both running)
     thrust_dead: float  # lbf, the failed engine's (feathered) thrust, negative for drag
     residual: tuple[float, float, float]  # v_dot/V, p_dot, r_dot at the solution
+    # change of the propulsion side force (lbf), rolling and yawing moments (lbf ft), body
+    # axes, from the symmetric trim to the solution: thrust loss, propeller torque, P-factor
+    propulsion_change: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def engine_out_trim(model: str, p: Point, dead: int, root: str | None = None) -> EngineOutTrim:
@@ -431,6 +439,7 @@ def engine_out_trim(model: str, p: Point, dead: int, root: str | None = None) ->
     fdm = _load(model, root)
     _set_point(fdm, p)
     _trim(fdm, model, p, jsbsim)
+    prop0 = [fdm[k] for k in PROPULSION_LOADS]
     held = {k: fdm[k] for k in ("velocities/vt-fps", "aero/alpha-rad", "attitude/theta-rad", "position/h-sl-ft")}
     cmds = {k: fdm[k] for k in ("fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm", "fcs/elevator-cmd-norm")}
     cmds["fcs/pitch-trim-cmd-norm"] = fdm["fcs/pitch-trim-cmd-norm"]
@@ -463,7 +472,8 @@ def engine_out_trim(model: str, p: Point, dead: int, root: str | None = None) ->
         V = held["velocities/vt-fps"]
         acc = np.array([fdm["accelerations/vdot-ft_sec2"] / V, fdm["accelerations/pdot-rad_sec2"]])
         acc = np.append(acc, fdm["accelerations/rdot-rad_sec2"])
-        return acc, [fdm[f"propulsion/engine[{i}]/thrust-lbs"] for i in range(n)]
+        thrusts = [fdm[f"propulsion/engine[{i}]/thrust-lbs"] for i in range(n)]
+        return acc, [*thrusts, *(fdm[k] for k in PROPULSION_LOADS)]
 
     with _captured_stdout():
         x, res, thrust = _newton(lambda v: evaluate(*v), np.zeros(3))
@@ -481,6 +491,7 @@ def engine_out_trim(model: str, p: Point, dead: int, root: str | None = None) ->
         thrust[live],
         thrust[dead],
         (float(res[0]), float(res[1]), float(res[2])),
+        tuple(float(a - b) for a, b in zip(thrust[n:], prop0, strict=True)),  # type: ignore[arg-type]
     )
 
 
@@ -606,7 +617,7 @@ def _condition_yaml(model: str, c: ImportedCondition, phase: str) -> list[str]:
     if c.roll is not None:
         out += [
             "    nonlinear_roll:   # JSBSim itself: full right aileron from the trim, rudder fixed",
-            f"      source: {_quote('JSBSim time history, 0.05 s samples')}",
+            f"      source: {_quote(f'JSBSim {model}, full aileron command from the trim, 0.05 s samples')}",
             f"      aileron: {_f(math.degrees(c.roll['aileron']))} deg",
             f"      t: {_row(c.roll['t'])}",
             f"      phi: {_row(c.roll['phi'])}",

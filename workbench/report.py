@@ -278,8 +278,9 @@ def _roll(cat: Catalogue, cond: dict, ctx: Context, png: bool = False) -> Chart 
     return _chart(
         "Roll performance",
         fig,
-        "Bank angle after an abrupt full roll-control input from wings level (linear model); triangles: "
-        "the time allowed per Level for the bank change the applicable table requires.",
+        "Bank angle after an abrupt full roll-control input from wings level (linear model"
+        + ("; dashed: " + hist["nonlinear"]["source"] if hist.get("nonlinear") else "")
+        + "); triangles: the time allowed per Level for the bank change the applicable table requires.",
         png,
     )
 
@@ -461,6 +462,7 @@ def build_view(
                 "findings_view": [{**f, "limits_text": _limits_text(f), "cell": _cell(f)} for f in findings],
                 "unevaluated_groups": _groups(f for f in findings if f["status"] == "not-evaluated"),
                 "charts": condition_charts(cat, doc, cond, png) if with_charts else [],
+                "roll_cross_check": (cond.get("roll_response") or {}).get("nonlinear"),
             }
         )
     return v

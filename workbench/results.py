@@ -19,11 +19,12 @@ import numpy as np
 from . import __version__
 from .aircraft import Aircraft, FlightCondition
 from .analysis import AXES, ConditionAnalysis, analyse
+from .blocks import NonlinearRoll
 from .catalogue import Catalogue, load_catalogue
 from .evaluate import Context, evaluate_condition
 from .metrics import Metric, compute_metrics
 from .performance import equivalent_airspeed
-from .roll import RollResponse, speed_range
+from .roll import RollResponse, nonlinear_cross_check, speed_range
 
 __all__ = ["results_document", "condition_results", "dumps", "write_json", "SIGNIFICANT", "quantity"]
 
@@ -135,16 +136,44 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
             "part23_category": ctx.part23_category,
         },
         "metrics": {name: m.as_dict() for name, m in metrics.items()},
-        "roll_response": _roll_history(cache.get("roll")),
+        "roll_response": _roll_history(cache.get("roll"), fc.nonlinear_roll),
         "engine_out": _engine_out_summary(cache.get("eo")),
         "findings": findings,
     }
 
 
-def _roll_history(r: RollResponse | Exception | None) -> dict[str, Any] | None:
-    """The full-aileron response, sampled every 0.05 s for 8 s."""
+def _roll_history(r: RollResponse | Exception | None, nonlinear: NonlinearRoll | None) -> dict[str, Any] | None:
+    """The full-aileron response, sampled every 0.05 s for 8 s (and a simulator's, when given)."""
     if r is None or isinstance(r, Exception):
         return None
+    out = _linear_history(r)
+    if nonlinear is not None:
+        out["nonlinear"] = _nonlinear_history(r, nonlinear)
+    return out
+
+
+def _nonlinear_history(r: RollResponse, nl: NonlinearRoll) -> dict[str, Any]:
+    rows = []
+    for bank, linear, simulated in nonlinear_cross_check(r, nl.t, nl.phi):
+        diff = None if linear is None or simulated is None or linear == 0 else simulated / linear - 1.0
+        rows.append(
+            {
+                "bank": quantity(bank, "deg"),
+                "linear": quantity(linear, "s"),
+                "nonlinear": quantity(simulated, "s"),
+                "difference": quantity(None if diff is None else 100.0 * diff, "percent"),
+            }
+        )
+    return {
+        "source": nl.source,
+        "aileron": quantity(math.degrees(nl.aileron), "deg"),
+        "t": {"value": [float(x) for x in nl.t], "unit": "s"},
+        "phi": {"value": [math.degrees(float(x)) for x in np.unwrap(nl.phi)], "unit": "deg"},
+        "time_to_bank": rows,
+    }
+
+
+def _linear_history(r: RollResponse) -> dict[str, Any]:
     t_end = 8.0
     step = max(1, round(0.05 / (r.t[1] - r.t[0])))
     n = int(np.searchsorted(r.t, t_end)) + 1

@@ -26,7 +26,10 @@ from scipy import signal
 from .blocks import Surface
 from .linear_model import LinearModel
 
-__all__ = ["RollResponse", "roll_response", "time_to_bank", "BANK_ANGLES", "DT", "speed_range"]
+__all__ = [
+    "RollResponse", "roll_response", "time_to_bank", "first_crossing", "nonlinear_cross_check",
+    "BANK_ANGLES", "DT", "speed_range",
+]
 
 DT = 0.005  # s
 T_MAX = 15.0  # s
@@ -45,16 +48,7 @@ class RollResponse:
 
     def time_to(self, bank_deg: float) -> float | None:
         """First time |phi| reaches ``bank_deg`` (interpolated), or None within the run."""
-        target = math.radians(bank_deg)
-        a = np.abs(self.phi)
-        idx = np.nonzero(a >= target)[0]
-        if idx.size == 0:
-            return None
-        i = int(idx[0])
-        if i == 0:
-            return 0.0
-        t0, t1, a0, a1 = self.t[i - 1], self.t[i], a[i - 1], a[i]
-        return float(t0 + (target - a0) * (t1 - t0) / (a1 - a0))
+        return first_crossing(self.t, self.phi, bank_deg)
 
     def roll_rate_ratio(self) -> float:
         """MIL-F-8785C 3.3.2.2: roll rate at the first minimum after the first peak, as a
@@ -116,6 +110,31 @@ def roll_response(model: LinearModel, aileron: Surface, sign: float = 1.0, t_max
     s, c = math.sin(model.alpha0), math.cos(model.alpha0)
     p_body = c * x[:, 1] - s * x[:, 2]
     return RollResponse(t, x[:, 3], p_body, x[:, 0], np.asarray(delta), command)
+
+
+def first_crossing(t: np.ndarray, phi: np.ndarray, bank_deg: float) -> float | None:
+    """First time |phi| (rad) reaches ``bank_deg``, interpolated between samples; None if never."""
+    target = math.radians(bank_deg)
+    a = np.abs(phi)
+    idx = np.nonzero(a >= target)[0]
+    if idx.size == 0:
+        return None
+    i = int(idx[0])
+    if i == 0:
+        return 0.0
+    t0, t1, a0, a1 = t[i - 1], t[i], a[i - 1], a[i]
+    return float(t0 + (target - a0) * (t1 - t0) / (a1 - a0))
+
+
+def nonlinear_cross_check(
+    response: RollResponse, t: list[float], phi: list[float], angles: tuple[int, ...] = BANK_ANGLES
+) -> list[tuple[int, float | None, float | None]]:
+    """(bank deg, linear time, nonlinear time) for a simulated history ``t`` [s], ``phi`` [rad].
+
+    The simulator's bank angle is an Euler angle that wraps at 180 deg; it is unwrapped
+    before the crossings are found, so 180 and 360 deg rolls are timed too."""
+    tt, pp = np.asarray(t, dtype=float), np.unwrap(np.asarray(phi, dtype=float))
+    return [(a, response.time_to(a), first_crossing(tt, pp, a)) for a in angles]
 
 
 def time_to_bank(response: RollResponse, angles: tuple[int, ...] = BANK_ANGLES) -> dict[int, float | None]:
