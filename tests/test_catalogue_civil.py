@@ -33,6 +33,8 @@ import math
 
 import pytest
 from _pytest.mark import ParameterSet
+from test_catalogue_mil8785c import ROWS as MIL_ROWS
+from test_catalogue_mil8785c import M
 
 from workbench.aircraft import PHASES
 from workbench.catalogue import load_catalogue
@@ -125,6 +127,19 @@ def cf(pitch: float, roll: float, yaw: float, pitch_l: float, roll_l: float, yaw
         "control_force.roll_prolonged": roll_l,
         "control_force.yaw_prolonged": yaw_l,
     }
+
+
+def twin_rows(mil: str, ours: str) -> list:
+    """The MIL-F-8785C rows of paragraph ``mil`` as rows of the 1797A paragraph ``ours``
+    (1797A repeats the 8785C table there)."""
+    out: list = []
+    for r in MIL_ROWS:
+        if isinstance(r, ParameterSet):
+            if r.values[0] == M + mil:
+                out.append(pytest.param(S + ours, *r.values[1:], marks=r.marks))
+        elif r[0] == M + mil:
+            out.append((S + ours, *r[1:]))
+    return out
 
 
 def XF(reason: str, row: tuple) -> ParameterSet:
@@ -384,140 +399,16 @@ ROWS: list = [
     (S + "4.5.1.2", C("I", "B"), {"spiral.time_to_double": dn(4.0)}, None, "fail"),
     (S + "4.5.1.2", C("IV", "A"), {"spiral.time_to_double": CONV}, 1, "pass"),        # a convergent spiral passes
     (S + "4.5.1.2", C("III", "B"), {"spiral.time_to_double": CONV}, 1, "pass"),
-    # ---- 4.6.1.1 = 8785C 3.3.1.1 Table VI, Dutch roll. Each Level: zeta >= min zeta_d, zeta*omega >= min zeta_d*omega_nd
-    # (+ .014/.009/.005*(omega^2|phi/beta| - 20) when omega^2|phi/beta| > 20), omega >= min omega_nd;
-    # i.e. required zeta = larger of min zeta_d and (min zeta*omega + increase)/omega, at most 0.7 for Class III.
-    #   L1 A (CO, GA) IV 0.4 / - / 1.0;  L1 A I, IV 0.19 / 0.35 / 1.0;  L1 A II, III 0.19 / 0.35 / 0.4
-    #   L1 B all 0.08 / 0.15 / 0.4;  L1 C I, II-C, IV 0.08 / 0.15 / 1.0;  L1 C II-L, III 0.08 / 0.10 / 0.4
-    #   L2 all 0.02 / 0.05 / 0.4;  L3 all 0 / - / 0.4
-    # |phi/beta| = 1 keeps omega^2|phi/beta| below 20 unless said otherwise.
-    # L1, Cat A (CO and GA), Class IV: zeta >= 0.4, omega >= 1.0
-    (S + "4.6.1.1", C("IV", "A", "CO"), dr(0.4, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "A", "CO"), dr(dn(0.4), 3.0, 1.0), 2, "fail"),     # L2 req max(0.02, 0.05/3) = 0.02
-    (S + "4.6.1.1", C("IV", "A", "GA"), dr(0.4, 1.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "A", "GA"), dr(0.45, dn(1.0), 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("IV", "A", "RC"), dr(0.19, 3.0, 1.0), 1, "pass"),       # other Cat A phases: the I, IV row
-    (S + "4.6.1.1", C("I", "A", "CO"), dr(0.19, 3.0, 1.0), 1, "pass"),        # the CO/GA row is Class IV only
+    # ---- 4.6.1.1 = 8785C 3.3.1.1 Table VI, Dutch roll: every hand-worked row of
+    # tests/test_catalogue_mil8785c.py (3.3.1.1) again against the 1797A record, plus these:
+    *twin_rows("3.3.1.1", "4.6.1.1"),
     # omega 2, |phi/beta| 30: omega^2|phi/beta| = 120, excess 100; '-' read as 0: L1 zeta*omega >= 1.4 -> zeta >= 0.7;
-    # L2 zeta*omega >= 0.05 + 0.9 = 0.95 -> zeta >= 0.475; so zeta 0.5 is Level 2
-    (S + "4.6.1.1", C("IV", "A", "CO"), dr(0.5, 2.0, 30.0), 2, "fail"),
+    # L2 zeta*omega >= 0.05 + 0.9 = 0.95 -> zeta >= 0.475; so zeta 0.5 is Level 2 (CO and GA rows)
     (S + "4.6.1.1", C("IV", "A", "GA"), dr(0.5, 2.0, 30.0), 2, "fail"),
     (S + "4.6.1.1", C("IV", "A", "CO"), dr(up(0.7), 2.0, 30.0), 1, "pass"),
-    # L1, Cat A, Classes I and IV: 0.19 / 0.35 / 1.0
-    #   omega 3: req max(0.19, 0.35/3 = 0.117) = 0.19 (zeta governs)
-    (S + "4.6.1.1", C("IV", "A"), dr(0.19, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "A"), dr(dn(0.19), 3.0, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("I", "A"), dr(0.19, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("I", "A"), dr(dn(0.19), 3.0, 1.0), 2, "fail"),
-    #   omega 1.25: req max(0.19, 0.35/1.25 = 0.28) = 0.28 (zeta*omega governs)
-    (S + "4.6.1.1", C("IV", "A"), dr(up(0.28), 1.25, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "A"), dr(dn(0.28), 1.25, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("I", "A"), dr(dn(0.28), 1.25, 1.0), 2, "fail"),
-    #   omega floor 1.0
-    (S + "4.6.1.1", C("I", "A"), dr(0.5, 1.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("I", "A"), dr(0.5, dn(1.0), 1.0), 2, "fail"),
-    #   omega 2, |phi/beta| 10: 40 > 20, excess 20: L1 zeta*omega >= 0.35 + 0.014*20 = 0.63 -> zeta >= 0.315;
-    #   L2 zeta*omega >= 0.05 + 0.009*20 = 0.23 -> zeta >= 0.115
-    (S + "4.6.1.1", C("IV", "A"), dr(up(0.315), 2.0, 10.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "A"), dr(dn(0.315), 2.0, 10.0), 2, "fail"),
-    #   omega 2, |phi/beta| 5: exactly 20, no increase: req max(0.19, 0.35/2 = 0.175) = 0.19
-    (S + "4.6.1.1", C("IV", "A"), dr(0.19, 2.0, 5.0), 1, "pass"),
-    # L1, Cat A, Classes II and III: 0.19 / 0.35 / 0.4
-    #   omega 0.8: req max(0.19, 0.35/0.8 = 0.4375) = 0.4375; Class IV at omega 0.8 fails its 1.0 floor
-    (S + "4.6.1.1", C("II-L", "A"), dr(up(0.4375), 0.8, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-L", "A"), dr(dn(0.4375), 0.8, 1.0), 2, "fail"),     # L2 req max(0.02, 0.05/0.8) = 0.0625
-    (S + "4.6.1.1", C("III", "A"), dr(0.5, 0.8, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "A"), dr(0.5, 0.8, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-C", "A"), dr(0.19, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-C", "A"), dr(dn(0.19), 3.0, 1.0), 2, "fail"),
-    #   omega floor 0.4: req 0.35/0.4 = 0.875
-    (S + "4.6.1.1", C("II-C", "A"), dr(0.9, 0.4, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-C", "A"), dr(0.9, dn(0.4), 1.0), None, "fail"),     # 0.4 is the floor at every Level
-    #   Class III cap, omega 0.45: 0.35/0.45 = 0.778 > 0.7, so Class III needs only 0.7 (Class II 0.778)
-    (S + "4.6.1.1", C("III", "A"), dr(0.7, 0.45, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("III", "A"), dr(dn(0.7), 0.45, 1.0), 2, "fail"),       # L2 req max(0.02, 0.05/0.45) = 0.111
-    (S + "4.6.1.1", C("II-L", "A"), dr(0.7, 0.45, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "A"), dr(up(0.35 / 0.45), 0.45, 1.0), 1, "pass"),
-    # L1, Cat B, all Classes: 0.08 / 0.15 / 0.4
-    #   omega 3: req max(0.08, 0.05) = 0.08
-    (S + "4.6.1.1", C("IV", "B"), dr(0.08, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "B"), dr(dn(0.08), 3.0, 1.0), 2, "fail"),
-    #   omega 1.0: req max(0.08, 0.15) = 0.15; L2 req 0.05
-    (S + "4.6.1.1", C("I", "B"), dr(up(0.15), 1.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("I", "B"), dr(dn(0.15), 1.0, 1.0), 2, "fail"),
-    #   omega floor 0.4 for every Class (Class IV too): req 0.15/0.4 = 0.375
-    (S + "4.6.1.1", C("IV", "B"), dr(0.5, 0.4, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "B"), dr(0.5, dn(0.4), 1.0), None, "fail"),
-    #   omega 3, |phi/beta| 5: 45, excess 25: L1 zeta*omega >= 0.15 + 0.35 = 0.50 -> zeta >= 0.1667;
-    #   L2 zeta*omega >= 0.05 + 0.225 = 0.275 -> zeta >= 0.0917 (L3: .005*25 = 0.125 -> 0.0417)
-    (S + "4.6.1.1", C("II-C", "B"), dr(up(0.5 / 3.0), 3.0, 5.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-C", "B"), dr(dn(0.5 / 3.0), 3.0, 5.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-C", "B"), dr(up(0.275 / 3.0), 3.0, 5.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-C", "B"), dr(dn(0.275 / 3.0), 3.0, 5.0), 3, "fail"),
-    #   Class III cap: omega 1, |phi/beta| 70: excess 50: L1 zeta*omega >= 0.15 + 0.70 = 0.85 -> zeta >= 0.85,
-    #   capped at 0.7 for Class III; L2 zeta*omega >= 0.05 + 0.45 = 0.50 -> zeta >= 0.5
-    (S + "4.6.1.1", C("III", "B"), dr(0.7, 1.0, 70.0), 1, "pass"),
-    (S + "4.6.1.1", C("III", "B"), dr(dn(0.7), 1.0, 70.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "B"), dr(0.7, 1.0, 70.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "B"), dr(up(0.85), 1.0, 70.0), 1, "pass"),
-    # L1, Cat C, Classes I, II-C, IV: 0.08 / 0.15 / 1.0
-    (S + "4.6.1.1", C("I", "C"), dr(0.08, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("I", "C"), dr(dn(0.08), 3.0, 1.0), 2, "fail"),
-    #   omega 1.2: req max(0.08, 0.15/1.2 = 0.125) = 0.125
-    (S + "4.6.1.1", C("II-C", "C"), dr(up(0.125), 1.2, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-C", "C"), dr(dn(0.125), 1.2, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("IV", "C"), dr(0.5, 1.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "C"), dr(0.5, dn(1.0), 1.0), 2, "fail"),
-    #   omega 2, |phi/beta| 10, excess 20: L1 zeta*omega >= 0.15 + 0.28 = 0.43 -> zeta >= 0.215
-    (S + "4.6.1.1", C("IV", "C"), dr(up(0.215), 2.0, 10.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "C"), dr(dn(0.215), 2.0, 10.0), 2, "fail"),
-    #   Class groups told apart: zeta 0.1, omega 1.2: I needs 0.125, II-L max(0.08, 0.10/1.2 = 0.083);
-    #   zeta 0.2, omega 0.8: IV fails its 1.0 floor, III needs max(0.08, 0.125)
-    (S + "4.6.1.1", C("I", "C"), dr(0.1, 1.2, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(0.1, 1.2, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("IV", "C"), dr(0.2, 0.8, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("III", "C"), dr(0.2, 0.8, 1.0), 1, "pass"),
-    # L1, Cat C, Classes II-L, III: 0.08 / 0.10 / 0.4
-    (S + "4.6.1.1", C("II-L", "C"), dr(0.08, 3.0, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(dn(0.08), 3.0, 1.0), 2, "fail"),
-    #   omega 0.5: req max(0.08, 0.10/0.5 = 0.2) = 0.2; L2 req 0.05/0.5 = 0.1
-    (S + "4.6.1.1", C("III", "C"), dr(up(0.2), 0.5, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("III", "C"), dr(dn(0.2), 0.5, 1.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(0.5, 0.4, 1.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(0.5, dn(0.4), 1.0), None, "fail"),
-    #   omega 2, |phi/beta| 10, excess 20: L1 zeta*omega >= 0.10 + 0.28 = 0.38 -> zeta >= 0.19
-    (S + "4.6.1.1", C("II-L", "C"), dr(up(0.19), 2.0, 10.0), 1, "pass"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(dn(0.19), 2.0, 10.0), 2, "fail"),
-    #   Class III cap: omega 1, |phi/beta| 70, excess 50: L1 zeta*omega >= 0.10 + 0.70 = 0.80 -> 0.80, capped 0.7;
-    #   L2 zeta >= 0.5
-    (S + "4.6.1.1", C("III", "C"), dr(0.7, 1.0, 70.0), 1, "pass"),
-    (S + "4.6.1.1", C("III", "C"), dr(dn(0.7), 1.0, 70.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(0.7, 1.0, 70.0), 2, "fail"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(up(0.8), 1.0, 70.0), 1, "pass"),
-    # Level 2, all: 0.02 / 0.05 / 0.4
-    (S + "4.6.1.1", C("IV", "A"), dr(0.02, 3.0, 1.0), 2, "fail"),             # req max(0.02, 0.0167)
-    (S + "4.6.1.1", C("IV", "A"), dr(dn(0.02), 3.0, 1.0), 3, "fail"),
-    (S + "4.6.1.1", C("I", "C"), dr(dn(0.02), 5.0, 0.5), 3, "fail"),          # omega^2|phi/beta| = 12.5
-    (S + "4.6.1.1", C("II-L", "B"), dr(up(0.05), 1.0, 1.0), 2, "fail"),       # req max(0.02, 0.05/1)
-    (S + "4.6.1.1", C("II-L", "B"), dr(dn(0.05), 1.0, 1.0), 3, "fail"),
-    (S + "4.6.1.1", C("IV", "A"), dr(0.5, 0.4, 1.0), 2, "fail"),              # L1 omega < 1.0; L2 req 0.125
-    (S + "4.6.1.1", C("IV", "A"), dr(0.5, dn(0.4), 1.0), None, "fail"),
-    #   omega 2, |phi/beta| 10, excess 20: L2 zeta >= 0.115 (L3 with .005: zeta*omega >= 0.1 -> 0.05)
-    (S + "4.6.1.1", C("IV", "A"), dr(up(0.115), 2.0, 10.0), 2, "fail"),
-    (S + "4.6.1.1", C("IV", "A"), dr(dn(0.115), 2.0, 10.0), 3, "fail"),
-    # Level 3, all: zeta >= 0, omega >= 0.4
-    (S + "4.6.1.1", C("III", "B"), dr(0.0, 3.0, 1.0), 3, "fail"),
-    (S + "4.6.1.1", C("III", "B"), dr(-EPS, 3.0, 1.0), None, "fail"),
-    (S + "4.6.1.1", C("I", "A"), dr(0.01, 0.4, 1.0), 3, "fail"),              # L2 req 0.05/0.4 = 0.125
-    (S + "4.6.1.1", C("I", "A"), dr(0.01, dn(0.4), 1.0), None, "fail"),
-    #   omega 2, |phi/beta| 10, excess 20: L3 zeta*omega >= 0 + 0.005*20 = 0.1 -> zeta >= 0.05
-    (S + "4.6.1.1", C("IV", "A"), dr(up(0.05), 2.0, 10.0), 3, "fail"),
-    (S + "4.6.1.1", C("IV", "A"), dr(dn(0.05), 2.0, 10.0), None, "fail"),
-    (S + "4.6.1.1", C("II-L", "C"), dr(dn(0.05), 2.0, 10.0), None, "fail"),
     #   omega 3, |phi/beta| 5, excess 25: L3 zeta*omega >= 0.125 -> zeta >= 0.0417
     (S + "4.6.1.1", C("III", "B"), dr(up(0.125 / 3.0), 3.0, 5.0), 3, "fail"),
     (S + "4.6.1.1", C("III", "B"), dr(dn(0.125 / 3.0), 3.0, 5.0), None, "fail"),
-
     # ==================================================================== 14 CFR 23 (legacy) and CS-23
     # ---- 23.143(c) maximum control forces, lb: temporary application, stick 60 pitch / 30 roll, wheel (two hands
     # on the rim) 75 / 50, rudder pedal 150; prolonged application 10 pitch / 5 roll / 20 yaw

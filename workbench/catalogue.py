@@ -244,6 +244,13 @@ def _check_level_keys(levels: Levels) -> None:
         raise ValueError("a pass/fail case has only the `pass` key")
 
 
+def _level_keys_as_text(cls: Any, v: Any) -> Any:
+    """YAML reads Level keys 1, 2, 3 as integers; the catalogue's keys are text."""
+    if isinstance(v, dict):
+        return {str(k): val for k, val in v.items()}
+    return v
+
+
 class Case(_Strict):
     applies: Applies = Applies()
     levels: Levels = Field(default_factory=dict)
@@ -251,12 +258,7 @@ class Case(_Strict):
     source: Source | None = None
     note: str | None = None
 
-    @field_validator("levels", mode="before")
-    @classmethod
-    def _keys(cls, v: Any) -> Any:
-        if isinstance(v, dict):
-            return {str(k): val for k, val in v.items()}
-        return v
+    _keys = field_validator("levels", mode="before")(_level_keys_as_text)
 
     @model_validator(mode="after")
     def _shape(self) -> Case:
@@ -284,12 +286,7 @@ class Record(_Strict):
     differences: str | None = None
     chart: dict[str, Any] | None = None
 
-    @field_validator("levels", mode="before")
-    @classmethod
-    def _keys(cls, v: Any) -> Any:
-        if isinstance(v, dict):
-            return {str(k): val for k, val in v.items()}
-        return v
+    _keys = field_validator("levels", mode="before")(_level_keys_as_text)
 
     @model_validator(mode="after")
     def _shape(self) -> Record:

@@ -27,7 +27,7 @@ import numpy as np
 
 from .aircraft import Aircraft, FlightCondition, Inertia
 from .errors import InputError
-from .state_space import KINEMATIC, axis_model_parts, internal_matrices
+from .state_space import KINEMATIC, LAT_CANONICAL, LON_CANONICAL, axis_model_parts, internal_matrices
 from .units import G0
 
 __all__ = [
@@ -41,8 +41,8 @@ __all__ = [
     "LAT_OUTPUTS",
 ]
 
-LON_STATES = ("u", "alpha", "q", "theta")
-LAT_STATES = ("beta", "p", "r", "phi")
+LON_STATES = LON_CANONICAL  # (u, alpha, q, theta): ft/s, rad, rad/s, rad
+LAT_STATES = LAT_CANONICAL  # (beta, p, r, phi): rad, rad/s (stability axes), rad
 LON_OUTPUTS = ("u", "alpha", "theta", "q", "gamma", "nz")
 LAT_OUTPUTS = ("beta", "phi", "psi", "p", "r")
 

@@ -319,7 +319,11 @@ def _limits_text(f: dict) -> str:
         bits = []
         for c in conds:
             lo, hi = c.get("min"), c.get("max")
+            # name the metric when the Level has several, or when it is not the finding's own
+            # (MIL-F-8785C 3.2.1.2: Levels 1-2 on the phugoid damping, Level 3 on its T2)
             name = c["metric"].split(".")[-1] if len(conds) > 1 else ""
+            if c["metric"] != f.get("metric") and len(conds) == 1:
+                name = c["metric"]
             op_lo, op_hi = (">", "<") if c.get("strict") else ("≥", "≤")
             if lo is not None and hi is not None:
                 bits.append(f"{name} {_num(lo)}–{_num(hi)}".strip())
