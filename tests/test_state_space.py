@@ -76,6 +76,9 @@ def test_modes_are_the_eigenvalues_of_the_file_matrix():
     assert ca.mode("dutch_roll").zeta == pytest.approx(0.1852, abs=5e-5)
     # each axis model owns its roots; the assumptions are stated once
     assert len(ca.assumptions) == len(set(ca.assumptions))
+    # JSBSim's extra states are modes of their own, said so
+    assert "other real 1: mostly rpm_0 (participation 1.00)" in ca.modes["longitudinal"].notes
+    assert "other real 2: mostly altitude (participation 0.99)" in ca.modes["longitudinal"].notes
 
 
 def test_imported_file_report_shows_the_nonlinear_roll(tmp_path, monkeypatch):

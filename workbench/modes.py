@@ -384,7 +384,10 @@ def identify(model: LinearModel) -> ModeSet:
     leftovers = [airframe[k] for k in range(len(airframe)) if k not in used] + extra
     for n, u in enumerate(leftovers, start=1):
         kind = "oscillatory" if u.kind == "pair" else "real"
-        modes[f"other_{kind}_{n}"] = _make_mode(f"other_{kind}_{n}", u.idx, lam, V, P, names)
+        m = modes[f"other_{kind}_{n}"] = _make_mode(f"other_{kind}_{n}", u.idx, lam, V, P, names)
+        if m.participation:
+            state, share = max(m.participation.items(), key=lambda kv: (kv[1], kv[0]))
+            notes.append(f"{m.name.replace('_', ' ')}: mostly {state} (participation {share:.2f})")
     return ModeSet(model.axis, modes, tuple(notes), best_score)
 
 
