@@ -287,7 +287,7 @@ def roll_history_chart(history: dict[str, Any], marks: list[tuple[float, float, 
             nl["t"]["value"], [abs(x) for x in nl["phi"]["value"]], color="#333", lw=1.2, ls="--",
             label="|φ| (nonlinear simulation)", gid="nonlinear",
         )
-    for time, bank, level in marks:
+    for k, (time, bank, level) in enumerate(marks):
         ax.plot(
             [time],
             [bank],
@@ -299,7 +299,9 @@ def roll_history_chart(history: dict[str, Any], marks: list[tuple[float, float, 
             gid=f"L{level}-t={time:g}-phi={bank:g}",
         )
         ax.annotate(
-            f"L{level}: {bank:g}° in {time:g} s", (time, bank), xytext=(4, 4), textcoords="offset points", fontsize=7
+            # staggered: the Levels' marks often sit at one bank angle, close in time
+            f"L{level}: {bank:g}° in {time:g} s", (time, bank), xytext=(4, 4 + 11 * k), textcoords="offset points",
+            fontsize=7,
         )
     ax.set_xlabel("time  [s]")
     ax.set_ylabel("bank angle change  [deg]")
