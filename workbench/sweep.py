@@ -1,0 +1,269 @@
+"""Envelope sweeps: one flight condition re-scaled over a Cartesian grid of speed, altitude,
+weight and centre of gravity, as stacked linear models.
+
+The non-dimensional derivatives of the condition (``aero``, stability axes) are held; at
+every grid point the ISA atmosphere (``workbench.atmosphere``) gives density and speed of
+sound, and from them the dynamic pressure, the Mach number and the trim lift coefficient
+``CL = W cos(gamma0) / (qbar S)``. The rest of the trim follows from the derivatives
+(small changes about the condition's trim, stated in every result):
+
+- angle of attack ``alpha = alpha0 + (CL - CL0) / CL_alpha``;
+- drag ``CD = CD0 + (CL - CL0) CD_alpha / CL_alpha`` (the polar the derivatives imply);
+- inertias scale with the mass (radii of gyration held); body-axis inertias are rotated
+  into the stability axes of the new trim angle of attack (stability-axis ones are first
+  rotated back to body axes by the condition's alpha0);
+- Mach derivatives (``CL_M``, ``CD_M``, ``Cm_M``) use the Mach number of the point.
+
+A ``cg`` axis moves the moment reference along the stability x axis from the condition's
+centre of gravity (``--cg-ref``, a fraction of the mean aerodynamic chord, positive aft).
+With ``dh = h - h_ref`` and ``e = dh cbar / b``, rigid-body transfer of the forces and
+moments and of the flow at the old reference point (alpha there is
+``alpha - 2 dh qhat``, beta is ``beta + 2 e rhat``) gives:
+
+- ``Cm_alpha' = Cm_alpha + dh CL_alpha`` (the static-margin relation
+  ``Cm_alpha = CL_alpha (h - h_n)``, Etkin & Reid, *Dynamics of Flight*, 3rd ed., ch. 2);
+  likewise ``Cm_alphadot``, ``Cm_u``, ``Cm_de`` with ``CL_alphadot``, ``CL_u``, ``CL_de``;
+- ``CL_q' = CL_q - 2 dh CL_alpha`` and
+  ``Cm_q' = Cm_q + dh CL_q - 2 dh Cm_alpha - 2 dh^2 CL_alpha`` (the tail-arm dependence of
+  Roskam, *Airplane Flight Dynamics* Part I, ch. 4, in general form);
+- ``Cn_beta' = Cn_beta + e CY_beta``, ``Cn_p' = Cn_p + e CY_p``, ``Cn_da' = Cn_da + e CY_da``,
+  ``Cn_dr' = Cn_dr + e CY_dr``, ``CY_r' = CY_r + 2 e CY_beta``, ``Cl_r' = Cl_r + 2 e Cl_beta``,
+  ``Cn_r' = Cn_r + 2 e Cn_beta + e CY_r + 2 e^2 CY_beta``; rolling moments and the other
+  side-force derivatives are unchanged (a shift along x moves no rolling-moment arm).
+
+Assumptions of the transfer: the shift is along the stability x axis (the drag's moment
+arm is zero), the elevator re-trims (Cm = 0 at every point), the inertias are unchanged by
+the shift. Dimensional derivatives (CR-2144 tables) hold the dynamic pressure, mass and
+inertias of their condition inside every number, so they cannot be re-scaled: such a
+condition is refused with the reason.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .aircraft import Aircraft, FlightCondition
+from .atmosphere import isa
+from .errors import InputError, WorkbenchError
+from .units import G0, UnitParseError, to_internal
+
+__all__ = ["Vary", "SweepError", "parse_vary", "Grid", "make_grid", "Points", "points", "VARY_UNITS", "sweep_condition"]
+
+#: the quantities a sweep may vary, with their internal (and default) unit
+VARY_UNITS = {"speed": "ft/s", "altitude": "ft", "weight": "lbf", "cg": "dimensionless"}
+MAX_POINTS = 5_000_000
+
+
+class SweepError(WorkbenchError):
+    """A bad sweep specification (one line, exit 2)."""
+
+
+@dataclass(frozen=True)
+class Vary:
+    name: str
+    start: float  # internal unit
+    stop: float
+    n: int
+
+    @property
+    def unit(self) -> str:
+        return VARY_UNITS[self.name]
+
+    def values(self) -> np.ndarray:
+        return np.linspace(self.start, self.stop, self.n)
+
+
+def _bound(text: str, name: str, spec: str) -> float:
+    try:
+        return to_internal(text, VARY_UNITS[name])
+    except UnitParseError as exc:
+        raise SweepError(f"--vary {spec!r}: {name}: {exc}") from None
+
+
+def parse_vary(spec: str) -> Vary:
+    """``NAME=START:STOP:N`` (e.g. ``speed=200ft/s:400ft/s:100``) into a :class:`Vary`."""
+    name, eq, rest = spec.partition("=")
+    name = name.strip()
+    if not eq:
+        raise SweepError(f"--vary {spec!r}: expected NAME=START:STOP:N")
+    if name not in VARY_UNITS:
+        raise SweepError(f"--vary {spec!r}: unknown quantity {name!r}; use {', '.join(VARY_UNITS)}")
+    parts = rest.split(":")
+    if len(parts) != 3:
+        raise SweepError(f"--vary {spec!r}: expected NAME=START:STOP:N (three fields after '=')")
+    start, stop = _bound(parts[0], name, spec), _bound(parts[1], name, spec)
+    try:
+        n = int(parts[2].strip())
+    except ValueError:
+        raise SweepError(f"--vary {spec!r}: N must be a whole number, got {parts[2]!r}") from None
+    if n < 1:
+        raise SweepError(f"--vary {spec!r}: N must be at least 1")
+    if n == 1 and start != stop:
+        raise SweepError(f"--vary {spec!r}: one point needs START = STOP")
+    if name in ("speed", "weight") and min(start, stop) <= 0:
+        raise SweepError(f"--vary {spec!r}: {name} must be positive")
+    if name == "altitude" and not (-16000.0 <= min(start, stop) and max(start, stop) <= 260000.0):
+        raise SweepError(f"--vary {spec!r}: altitude outside the ISA range (-16,000 ft to 260,000 ft)")
+    return Vary(name, start, stop, n)
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The Cartesian grid, flattened in C order (the last --vary varies fastest)."""
+
+    varies: tuple[Vary, ...]
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(v.n for v in self.varies)
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.shape)) if self.varies else 1
+
+    def coordinates(self, index: np.ndarray) -> dict[str, np.ndarray]:
+        """Values of each varied quantity at the flat indices ``index``."""
+        sub = np.unravel_index(index, self.shape)
+        return {v.name: v.values()[s] for v, s in zip(self.varies, sub)}
+
+
+def make_grid(varies: list[Vary]) -> Grid:
+    names = [v.name for v in varies]
+    for n in names:
+        if names.count(n) > 1:
+            raise SweepError(f"--vary {n}: given more than once")
+    grid = Grid(tuple(varies))
+    if grid.size > MAX_POINTS:
+        raise SweepError(f"--vary: {grid.size:,} points is more than the {MAX_POINTS:,} a sweep evaluates")
+    return grid
+
+
+def sweep_condition(ac: Aircraft, cid: str) -> FlightCondition:
+    """The condition ``cid`` of ``ac``, if its derivatives can be re-scaled."""
+    fc = ac.condition(cid)
+    if fc.aero is None:
+        form = "a state_space block" if fc.state_space is not None else "dimensional derivatives"
+        alt = [c.id for c in ac.conditions if c.aero is not None]
+        hint = f"; conditions of this file with non-dimensional aero: {', '.join(alt)}" if alt else ""
+        raise InputError(
+            f"condition {cid!r} gives {form}, which hold its dynamic pressure, mass and inertias and cannot be "
+            f"re-scaled to other speeds, altitudes or weights; a sweep needs non-dimensional `aero` derivatives{hint}",
+            file=ac.path or ac.id,
+            key="--condition",
+        )
+    if ac.cbar is None or ac.b is None:
+        raise InputError("a sweep needs geometry.cbar and geometry.b", file=ac.path or ac.id, key="geometry")
+    return fc
+
+
+@dataclass(frozen=True)
+class Points:
+    """Flight conditions of a block of grid points, every array of shape [N], internal units."""
+
+    index: np.ndarray  # flat grid indices
+    V: np.ndarray
+    altitude: np.ndarray
+    weight: np.ndarray
+    cg: np.ndarray  # shift from the reference, fraction of cbar (aft positive)
+    rho: np.ndarray
+    mach: np.ndarray
+    qbar: np.ndarray
+    mass: np.ndarray
+    alpha0: np.ndarray
+    gamma0: float
+    aero: dict[str, np.ndarray] = field(default_factory=dict)
+    inertia: dict[str, np.ndarray] = field(default_factory=dict)  # stability axes: Ixx, Iyy, Izz, Ixz
+
+    @property
+    def size(self) -> int:
+        return int(self.index.size)
+
+
+def _isa(alt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Density and speed of sound per point (the ISA of each distinct altitude)."""
+    uniq, inv = np.unique(alt, return_inverse=True)
+    rho = np.array([isa(float(h)).rho for h in uniq])
+    a = np.array([isa(float(h)).a for h in uniq])
+    return rho[inv], a[inv]
+
+
+def _cg_shift(d: dict[str, np.ndarray], dh: np.ndarray, e: np.ndarray) -> dict[str, np.ndarray]:
+    """The derivatives about a moment reference moved aft by dh cbar (e = dh cbar / b)."""
+    g = dict(d)
+    z = np.zeros_like(dh)
+    get = lambda k: d.get(k, z)  # noqa: E731
+    for m, lift in (("Cm_alpha", "CL_alpha"), ("Cm_alphadot", "CL_alphadot"), ("Cm_de", "CL_de")):
+        g[m] = get(m) + dh * get(lift)
+    if "Cm_u" in d or "CL_u" in d:
+        g["Cm_u"] = get("Cm_u") + dh * get("CL_u")
+    if "Cm_M" in d or "CL_M" in d:
+        g["Cm_M"] = get("Cm_M") + dh * get("CL_M")
+    g["CL_q"] = get("CL_q") - 2 * dh * get("CL_alpha")
+    g["Cm_q"] = get("Cm_q") + dh * get("CL_q") - 2 * dh * get("Cm_alpha") - 2 * dh * dh * get("CL_alpha")
+    for n, y in (("Cn_beta", "CY_beta"), ("Cn_p", "CY_p"), ("Cn_da", "CY_da"), ("Cn_dr", "CY_dr")):
+        g[n] = get(n) + e * get(y)
+    g["CY_r"] = get("CY_r") + 2 * e * get("CY_beta")
+    g["Cl_r"] = get("Cl_r") + 2 * e * get("Cl_beta")
+    g["Cn_r"] = get("Cn_r") + 2 * e * get("Cn_beta") + e * get("CY_r") + 2 * e * e * get("CY_beta")
+    return g
+
+
+def _inertia(fc: FlightCondition, alpha: np.ndarray, scale: np.ndarray) -> dict[str, np.ndarray]:
+    """Stability-axis inertias at trim angle of attack ``alpha``, scaled by ``scale``."""
+    i = fc.inertia
+    assert i is not None
+    body = i if i.axes == "body" else i.rotated(fc.alpha0, "body")
+    c, s = np.cos(alpha), np.sin(alpha)
+    ixx = body.Ixx * c * c + body.Izz * s * s - body.Ixz * 2 * s * c
+    izz = body.Ixx * s * s + body.Izz * c * c + body.Ixz * 2 * s * c
+    ixz = 0.5 * (body.Ixx - body.Izz) * 2 * s * c + body.Ixz * (c * c - s * s)
+    if i.axes == "stability":  # exactly the given values at the condition's own trim
+        same = alpha == fc.alpha0
+        ixx, izz, ixz = (np.where(same, v0, v) for v0, v in ((i.Ixx, ixx), (i.Izz, izz), (i.Ixz, ixz)))
+    return {"Ixx": ixx * scale, "Iyy": np.full_like(alpha, body.Iyy) * scale, "Izz": izz * scale, "Ixz": ixz * scale}
+
+
+def points(ac: Aircraft, fc: FlightCondition, grid: Grid, index: np.ndarray, cg_ref: float | None) -> Points:
+    """The re-scaled flight conditions of the grid points ``index``."""
+    coords = grid.coordinates(index)
+    n = index.size
+    V = coords.get("speed", np.full(n, fc.V))
+    h = coords.get("altitude", np.full(n, fc.altitude))
+    W = coords.get("weight", np.full(n, fc.weight))
+    dh = coords["cg"] - (cg_ref or 0.0) if "cg" in coords else np.zeros(n)
+    rho, a = _isa(h)
+    qbar = 0.5 * rho * V * V
+    d0 = fc.aero or {}
+    CL = W * math.cos(fc.gamma0) / (qbar * ac.S)
+    dCL = CL - d0["CL"]
+    aero = {k: np.full(n, v) for k, v in d0.items()}
+    aero["CL"] = CL
+    aero["CD"] = d0["CD"] + dCL * d0["CD_alpha"] / d0["CL_alpha"]
+    alpha = fc.alpha0 + dCL / d0["CL_alpha"]
+    assert ac.cbar is not None and ac.b is not None
+    if "cg" in coords:
+        aero = _cg_shift(aero, dh, dh * ac.cbar / ac.b)
+    mass = W / G0
+    inertia = _inertia(fc, alpha, mass / fc.mass)
+    return Points(index, V, h, W, dh, rho, V / a, qbar, mass, alpha, fc.gamma0, aero, inertia)
+
+
+def assumptions(grid: Grid, cg_ref: float | None) -> list[str]:
+    out = [
+        "non-dimensional derivatives of the condition held at every point; ISA atmosphere",
+        "trim CL = W cos(gamma0)/(qbar S); alpha = alpha0 + (CL - CL0)/CL_alpha; "
+        "CD = CD0 + (CL - CL0) CD_alpha/CL_alpha",
+        "inertias scale with the mass (radii of gyration held), rotated into the stability axes of each trim alpha",
+        "Mach derivatives use the Mach number of each point",
+    ]
+    if any(v.name == "cg" for v in grid.varies):
+        out.append(
+            f"cg shift from {cg_ref:g} cbar along the stability x axis: derivatives transferred by rigid-body "
+            "kinematics (Cm_alpha += dh CL_alpha, Cm_q += dh CL_q - 2 dh Cm_alpha - 2 dh^2 CL_alpha, "
+            "CL_q -= 2 dh CL_alpha, Cn_beta += e CY_beta, Cn_r += 2 e Cn_beta + e CY_r + 2 e^2 CY_beta, "
+            "e = dh cbar/b); elevator re-trimmed, inertias unchanged by the shift"
+        )
+    return out
