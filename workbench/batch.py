@@ -11,7 +11,8 @@ with the best complete one; the two paths therefore always agree (tested).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import dataclasses
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -59,6 +60,11 @@ class BatchModes:
     zeta: dict[str, np.ndarray]
     sigma: dict[str, np.ndarray]
     fallback: np.ndarray  # bool[N]: identified one by one
+    # per mode: 0 absent, 1 oscillatory, 2 real_pair, 3 real (the forms of modes.Mode)
+    form: dict[str, np.ndarray] = field(default_factory=dict)
+    # per oscillatory mode: right eigenvector of its upper root, complex [N, n] (NaN elsewhere)
+    vector: dict[str, np.ndarray] = field(default_factory=dict)
+    eigenvalues: np.ndarray | None = None  # complex [N, n], sorted by decreasing imaginary part
 
     def present(self, mode: str) -> np.ndarray:
         return ~np.isnan(self.sigma[mode])
@@ -66,11 +72,16 @@ class BatchModes:
 
 def batch_participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues lam[N, n] and participation P[N, state, mode] of a stack of matrices."""
+    lam, _V, P = _eig_participation(A)
+    return lam, P
+
+
+def _eig_participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lam, V = np.linalg.eig(A)
     W = np.linalg.inv(V)
     P = np.abs(V * np.swapaxes(W, 1, 2))
     P /= P.sum(axis=1, keepdims=True)
-    return lam, P
+    return lam, V, P
 
 
 def _slot_score(name: str, slot: tuple, P: np.ndarray, states: tuple[str, ...]) -> np.ndarray:
@@ -79,13 +90,19 @@ def _slot_score(name: str, slot: tuple, P: np.ndarray, states: tuple[str, ...]) 
     return np.asarray(_SCORERS[name]({s: part[:, i] for i, s in enumerate(states)}), dtype=float)
 
 
-def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.ndarray) -> None:
+_FORM = {"pair": 1, "two": 2, "one": 3}
+_FORM_NAMES = {"oscillatory": 1, "real_pair": 2, "real": 3}
+
+
+def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.ndarray, V: np.ndarray) -> None:
     kind, cols = slot[0], slot[1:]
+    out.form[name][rows] = _FORM[kind]
     if kind == "pair":
         r = lam[rows, cols[0]]
         out.wn[name][rows] = np.abs(r)
         out.zeta[name][rows] = -r.real / np.abs(r)
         out.sigma[name][rows] = r.real
+        out.vector[name][rows] = V[rows, :, cols[0]]
     elif kind == "one":
         out.sigma[name][rows] = lam[rows, cols[0]].real
     else:
@@ -109,11 +126,15 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
         {m: np.full(N, np.nan) for m in names},
         {m: np.full(N, np.nan) for m in names},
         np.ones(N, dtype=bool),
+        {m: np.zeros(N, dtype=np.int8) for m in names},
+        {m: np.full((N, n), np.nan, dtype=complex) for m in names},
     )
-    lam, P = batch_participation(A)
+    lam, V, P = _eig_participation(A)
     order = np.argsort(-lam.imag, axis=1, kind="stable")
     lam = np.take_along_axis(lam, order, axis=1)
     P = np.take_along_axis(P, order[:, None, :], axis=2)
+    V = np.take_along_axis(V, order[:, None, :], axis=2)
+    out = dataclasses.replace(out, eigenvalues=lam)
     scale = np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
     n_upper = (lam.imag > 1e-9 * scale).sum(axis=1)
     n_real = (np.abs(lam.imag) <= 1e-9 * scale).sum(axis=1)
@@ -145,7 +166,7 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
         for j, opt in enumerate(options):
             sel = rows[sure & (best == j)]
             for name, slot in opt:
-                _fill(out, name, slot, lam, sel)
+                _fill(out, name, slot, lam, sel, V)
         out.fallback[rows[sure]] = False
     for k in np.nonzero(out.fallback)[0]:
         tpl = template
@@ -165,4 +186,7 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
                 out.wn[name][k] = m.wn if m.wn is not None else np.nan
                 out.zeta[name][k] = m.zeta if m.zeta is not None else np.nan
                 out.sigma[name][k] = m.sigma
+                out.form[name][k] = _FORM_NAMES[m.form]
+                if m.eigenvector is not None and m.form == "oscillatory":
+                    out.vector[name][k] = np.asarray(m.eigenvector)[:n]
     return out

@@ -26,7 +26,7 @@ from scipy import signal
 from .blocks import Surface
 from .linear_model import LinearModel
 
-__all__ = ["RollResponse", "roll_response", "time_to_bank", "BANK_ANGLES", "DT", "speed_range"]
+__all__ = ["RollResponse", "roll_response", "time_to_bank", "BANK_ANGLES", "DT", "speed_range", "speed_range_tables"]
 
 DT = 0.005  # s
 T_MAX = 15.0  # s
@@ -125,19 +125,15 @@ def time_to_bank(response: RollResponse, angles: tuple[int, ...] = BANK_ANGLES) 
 KT = 1.6878099  # ft/s per knot
 
 
-def speed_range(klass: str, V_eas: float, speeds) -> str | None:
-    """MIL-F-8785C speed range (3.3.4.1 Class IV, 3.3.4.2 Class III) of an equivalent airspeed.
-
-    The Level 1 definitions (operational envelope, Vo_min/Vo_max) are used; a speed they
-    leave in no range (they have gaps when Vo_min > Vmin) falls back to the Level 2 and 3
-    definitions (Vmin/Vmax). None when the needed speeds are missing.
-    """
+def speed_range_tables(klass: str, speeds) -> list[list[tuple[str, float, float, bool]]] | None:
+    """The speed-range tables of :func:`speed_range`, Level 1 first: (name, low, high,
+    high included), EAS in ft/s. None when the needed speeds are missing or the class has
+    no speed ranges."""
     if speeds is None or speeds.Vmin is None or speeds.Vmax is None:
         return None
     vmin, vmax = speeds.Vmin, speeds.Vmax
     vomin = speeds.Vo_min if speeds.Vo_min is not None else vmin
     vomax = speeds.Vo_max if speeds.Vo_max is not None else vmax
-    v = V_eas
     if klass == "IV":
         level1 = [
             ("VL", vomin, vmin + 20 * KT, False),
@@ -160,7 +156,21 @@ def speed_range(klass: str, V_eas: float, speeds) -> str | None:
         level23 = [("L", vmin, 1.8 * vmin, False), ("M", 1.8 * vmin, 0.7 * vmax, False), ("H", 0.7 * vmax, vmax, True)]
     else:
         return None
-    for table in (level1, level23):
+    return [level1, level23]
+
+
+def speed_range(klass: str, V_eas: float, speeds) -> str | None:
+    """MIL-F-8785C speed range (3.3.4.1 Class IV, 3.3.4.2 Class III) of an equivalent airspeed.
+
+    The Level 1 definitions (operational envelope, Vo_min/Vo_max) are used; a speed they
+    leave in no range (they have gaps when Vo_min > Vmin) falls back to the Level 2 and 3
+    definitions (Vmin/Vmax). None when the needed speeds are missing.
+    """
+    tables = speed_range_tables(klass, speeds)
+    if tables is None:
+        return None
+    v = V_eas
+    for table in tables:
         for name, lo, hi, closed in table:
             if lo <= v < hi or (closed and v == hi):
                 return name

@@ -1,0 +1,238 @@
+"""Vectorised metrics of sweep points: the definitions of ``workbench.metrics`` (modal) and
+``workbench.performance`` (roll performance, engine out) over arrays of points.
+
+A metric is a float array: a finite number, ``+inf`` for an infinite value (a convergent
+mode's time to double, a bank never reached) or NaN where it cannot be computed, with one
+reason string for those points. The roll response is the same recurrence as
+``scipy.signal.lsim`` (zero-order hold of the full-aileron step, the matrix exponential of
+each point's model), stepped for all points at once; crossing times are interpolated
+between samples exactly as ``RollResponse.time_to`` does.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import linalg
+
+from .aircraft import FlightCondition
+from .batch import BatchModes, batch_modes
+from .roll import DT, T_MAX
+from .sweep_models import StackedModel
+from .units import G0
+
+__all__ = ["MetricArray", "modal_metrics", "roll_metrics", "SWEPT_MODAL", "SWEPT_ROLL", "ROLL_ANGLES"]
+
+
+@dataclass(frozen=True)
+class MetricArray:
+    value: np.ndarray  # finite, +inf (infinite) or NaN (not available)
+    unit: str
+    reason: str = ""  # why NaN points are not available
+
+    @property
+    def available(self) -> np.ndarray:
+        return ~np.isnan(self.value)
+
+
+def _m(value: np.ndarray, unit: str, reason: str) -> MetricArray:
+    return MetricArray(np.asarray(value, dtype=float), unit, reason)
+
+
+def _t2(sigma: np.ndarray) -> np.ndarray:
+    with np.errstate(divide="ignore"):
+        t2 = math.log(2) / np.where(sigma > 0, sigma, 1.0)
+    return np.where(sigma > 0, t2, np.where(np.isnan(sigma), np.nan, np.inf))
+
+
+def _osc(b: BatchModes, name: str, values: np.ndarray) -> np.ndarray:
+    return np.where(b.form[name] == 1, values, np.nan)
+
+
+def _n_alpha(lon: StackedModel) -> np.ndarray:
+    A, B = lon.A[:, 1:3, 1:3], lon.B[:, 1:3, 0]
+    ok = (np.linalg.matrix_rank(A) == 2) & np.any(B != 0, axis=1)
+    safe = np.where(ok[:, None, None], A, np.eye(2))
+    x = -np.linalg.solve(safe, B[:, :, None])[:, :, 0]
+    alpha, q = x[:, 0], x[:, 1]
+    ok &= alpha != 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(ok, lon.V / G0 * q / np.where(ok, alpha, 1.0), np.nan)
+
+
+def _speed_divergence(b: BatchModes) -> np.ndarray:
+    lam = b.eigenvalues
+    assert lam is not None
+    scale = np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
+    real = (np.abs(lam.imag) <= 1e-9 * scale) & (lam.real > 0)
+    worst = np.where(real, lam.real, 0.0).max(axis=1)
+    with np.errstate(divide="ignore"):
+        return np.where(worst > 0, math.log(2) / np.where(worst > 0, worst, 1.0), np.inf)
+
+
+def _lon_metrics(lon: StackedModel, b: BatchModes) -> dict[str, MetricArray]:
+    sp_wn, na = b.wn["short_period"], _n_alpha(lon)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cap = np.where(na > 0, sp_wn**2 / np.where(na > 0, na, 1.0), np.nan)
+    return {
+        "short_period.wn": _m(sp_wn, "rad/s", "no short period with a natural frequency at these points"),
+        "short_period.zeta": _m(b.zeta["short_period"], "dimensionless", "no short period with a damping ratio"),
+        "n_alpha": _m(na, "1/rad", "the constant-speed short-period equations have no steady state"),
+        "cap": _m(cap, "1/s^2", "no short-period frequency, or n/alpha not positive"),
+        "phugoid.wn": _m(b.wn["phugoid"], "rad/s", "no phugoid with a natural frequency"),
+        "phugoid.zeta": _m(b.zeta["phugoid"], "dimensionless", "no phugoid with a damping ratio"),
+        "phugoid.time_to_double": _m(_t2(b.sigma["phugoid"]), "s", "no phugoid mode"),
+        "speed_divergence.time_to_double": _m(_speed_divergence(b), "s", ""),
+    }
+
+
+def _phi_beta(b: BatchModes) -> np.ndarray:
+    v = b.vector["dutch_roll"]
+    beta, phi = v[:, 0], v[:, 3]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = np.abs(phi / np.where(beta == 0, 1.0, beta))
+    return _osc(b, "dutch_roll", np.where(beta == 0, np.nan, r))
+
+
+def _cycles(z: np.ndarray) -> np.ndarray:
+    with np.errstate(invalid="ignore", divide="ignore"):
+        c = math.log(10) / (2 * math.pi) * np.sqrt(1 - z * z) / np.where(z > 0, z, 1.0)
+    return np.where(np.isnan(z), np.nan, np.where(z <= 0, np.inf, c))
+
+
+def _lat_metrics(b: BatchModes) -> dict[str, MetricArray]:
+    dr_wn, dr_z = b.wn["dutch_roll"], b.zeta["dutch_roll"]
+    roll = b.sigma["roll"]
+    with np.errstate(divide="ignore"):
+        tau = np.where(roll < 0, -1.0 / np.where(roll < 0, roll, -1.0), np.nan)
+    rs = b.wn["roll_spiral"] * b.zeta["roll_spiral"]
+    return {
+        "dutch_roll.wn": _m(dr_wn, "rad/s", "no Dutch roll with a natural frequency"),
+        "dutch_roll.zeta": _m(dr_z, "dimensionless", "no Dutch roll with a damping ratio"),
+        "dutch_roll.zeta_wn": _m(_osc(b, "dutch_roll", dr_wn * dr_z), "rad/s", "the Dutch roll is not oscillatory"),
+        "dutch_roll.phi_beta": _m(_phi_beta(b), "dimensionless", "the Dutch roll is not oscillatory"),
+        "dutch_roll.cycles_to_tenth": _m(
+            _cycles(_osc(b, "dutch_roll", dr_z)), "dimensionless", "the Dutch roll is not oscillatory"
+        ),
+        "roll.tau": _m(tau, "s", "no roll mode, or the roll mode is divergent"),
+        "spiral.time_to_double": _m(_t2(b.sigma["spiral"]), "s", "no spiral mode"),
+        "roll_spiral.zeta_wn": _m(_osc(b, "roll_spiral", rs), "rad/s", "no roll-spiral oscillation"),
+    }
+
+
+SWEPT_MODAL = (
+    "short_period.wn short_period.zeta n_alpha cap phugoid.wn phugoid.zeta phugoid.time_to_double "
+    "speed_divergence.time_to_double dutch_roll.wn dutch_roll.zeta dutch_roll.zeta_wn dutch_roll.phi_beta "
+    "dutch_roll.cycles_to_tenth roll.tau spiral.time_to_double roll_spiral.zeta_wn"
+).split()
+
+
+def modal_metrics(
+    lon: StackedModel | None, lat: StackedModel | None
+) -> tuple[dict[str, MetricArray], dict[str, BatchModes]]:
+    out: dict[str, MetricArray] = {}
+    modes: dict[str, BatchModes] = {}
+    if lon is not None:
+        modes["longitudinal"] = batch_modes(lon.A, "longitudinal")
+        out.update(_lon_metrics(lon, modes["longitudinal"]))
+    if lat is not None:
+        modes["lateral"] = batch_modes(lat.A, "lateral")
+        out.update(_lat_metrics(modes["lateral"]))
+    return out, modes
+
+
+# ------------------------------------------------------------------ roll performance
+
+#: metric -> bank-angle change (deg), as workbench.performance defines them
+ROLL_ANGLES = {
+    **{f"roll_performance.time_to_bank_{a}": float(a) for a in (25, 30, 45, 50, 60, 90, 180, 360)},
+    "roll_performance.time_reverse_30": 60.0,
+    "roll_performance.time_reverse_20": 40.0,
+    "engine_out.time_to_bank_20": 20.0,
+}
+SWEPT_ROLL = (*ROLL_ANGLES, "roll_rate_oscillation.ratio")
+
+
+def _aileron_problem(fc: FlightCondition, lat: StackedModel | None) -> str | None:
+    c = fc.controls
+    a = c.aileron if c is not None else None
+    if lat is None:
+        return "the lateral model (the condition gives no lateral derivatives)"
+    if a is None or (a.max is None and a.max_up is None and a.max_down is None):
+        return "needs controls.aileron.max (the full roll-control deflection)"
+    if a.rate_limit is not None or a.actuator is not None:
+        return "a rate-limited or lagged aileron (the sweep batches abrupt steps only; use workbench check)"
+    return None
+
+
+def _history(lat: StackedModel, amp: float) -> tuple[np.ndarray, np.ndarray]:
+    """Body-axis bank angle and roll rate, [T, N], of the full-aileron step (lsim's ZOH recurrence)."""
+    n = lat.A.shape[0]
+    steps = np.arange(0.0, T_MAX + DT / 2, DT).size
+    M = np.zeros((n, 5, 5))
+    M[:, :4, :4] = lat.A * DT
+    M[:, :4, 4] = lat.B[:, :, 0] * DT
+    expMT = linalg.expm(np.swapaxes(M, 1, 2))
+    Ad = np.ascontiguousarray(expMT[:, :4, :4])
+    g = amp * expMT[:, 4, :4]
+    s, c = np.sin(lat.alpha0), np.cos(lat.alpha0)
+    phi = np.zeros((steps, n))
+    p = np.zeros((steps, n))
+    x = np.zeros((n, 1, 4))
+    for i in range(1, steps):  # a loop over time samples; every point advances at once
+        x = np.matmul(x, Ad)
+        x[:, 0, :] += g
+        phi[i] = x[:, 0, 3]
+        p[i] = c * x[:, 0, 1] - s * x[:, 0, 2]
+    return phi, p
+
+
+def _time_to(phi_abs: np.ndarray, t: np.ndarray, bank_deg: float) -> np.ndarray:
+    target = math.radians(bank_deg)
+    hit = phi_abs >= target
+    i = np.argmax(hit, axis=0)
+    cols = np.arange(phi_abs.shape[1])
+    im1 = np.maximum(i - 1, 0)
+    a0, a1 = phi_abs[im1, cols], phi_abs[i, cols]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tt = t[im1] + (target - a0) * (t[i] - t[im1]) / (a1 - a0)
+    tt = np.where(i == 0, 0.0, tt)
+    return np.where(hit.any(axis=0), tt, np.inf)
+
+
+def _ratio(phi: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """RollResponse.roll_rate_ratio over columns."""
+    last = phi[-1]
+    sign = np.where(last == 0, 1.0, np.sign(last))
+    q = p * sign
+    dp = np.diff(q, axis=0)
+    peak = (dp[:-1] > 0) & (dp[1:] <= 0)
+    k = np.argmax(peak, axis=0) + 1
+    rows = np.arange(peak.shape[0])[:, None]
+    low = (dp[:-1] < 0) & (dp[1:] >= 0) & (rows >= k[None, :])
+    m = np.argmax(low, axis=0) + 1
+    cols = np.arange(q.shape[1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = 100.0 * q[m, cols] / q[k, cols]
+    return np.where(peak.any(axis=0) & low.any(axis=0), r, 100.0)
+
+
+def roll_metrics(fc: FlightCondition, lat: StackedModel | None) -> dict[str, MetricArray]:
+    n = lat.A.shape[0] if lat is not None else 0
+    why = _aileron_problem(fc, lat)
+    if why is not None or lat is None:
+        nan = np.full(n, np.nan)
+        out = {k: _m(nan, "s", why or "") for k in ROLL_ANGLES}
+        out["roll_rate_oscillation.ratio"] = _m(nan, "percent", why or "")
+        return out
+    assert fc.controls is not None and fc.controls.aileron is not None
+    amp = fc.controls.aileron.travel(1.0)
+    assert amp is not None
+    phi, p = _history(lat, amp)
+    t = np.arange(0.0, T_MAX + DT / 2, DT)
+    phi_abs = np.abs(phi)
+    out = {k: _m(_time_to(phi_abs, t, a), "s", "") for k, a in ROLL_ANGLES.items()}
+    out["roll_rate_oscillation.ratio"] = _m(_ratio(phi, p), "percent", "")
+    return out

@@ -1,0 +1,203 @@
+"""Running a sweep: blocks of grid points through the stacked models, the vectorised
+metrics and the vectorised catalogue evaluation, in one process or several.
+
+The grid is cut into blocks of :data:`BLOCK` points whatever the number of workers, and
+the blocks are put back in grid order, so the results do not depend on ``--workers``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .aircraft import Aircraft, FlightCondition
+from .catalogue import Catalogue, Record
+from .evaluate import applicable_records
+from .metrics import DECLARED
+from .performance import RHO0
+from .roll import speed_range_tables
+from .sweep import Grid, Points, points
+from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
+from .sweep_metrics import SWEPT_MODAL, SWEPT_ROLL, MetricArray, modal_metrics, roll_metrics
+from .sweep_models import StackedModel, lateral, longitudinal
+
+__all__ = ["SweepJob", "SweepResult", "run_sweep", "BLOCK", "SWEPT", "swept_records"]
+
+BLOCK = 4096
+SWEPT = frozenset((*SWEPT_MODAL, *SWEPT_ROLL))
+
+
+@dataclass(frozen=True)
+class SweepJob:
+    aircraft: Aircraft
+    condition: FlightCondition
+    grid: Grid
+    cg_ref: float | None
+    records: tuple[tuple[Record, str, str], ...]  # (record, document, grading) swept
+
+
+@dataclass
+class SweepResult:
+    """Per point (grid order): the flight condition, the metrics and each record's findings."""
+
+    flight: dict[str, np.ndarray]
+    metrics: dict[str, MetricArray]
+    findings: dict[str, RecordArrays]
+
+
+def swept_records(catalogue: Catalogue, basis: tuple[str, ...]) -> tuple[list, list[dict[str, str]]]:
+    """(records the sweep evaluates, [{requirement, reason}] of the others)."""
+    swept, skipped = [], []
+    for rec, doc, grading in applicable_records(catalogue, basis):
+        if rec.kind == "qualitative":
+            skipped.append({"requirement": rec.id, "reason": "qualitative requirement (no number to sweep)"})
+            continue
+        other = [m for m in rec.metrics if m not in SWEPT]
+        if other:
+            reason = f"needs {', '.join(other)}, not computed by the sweep (use workbench check)"
+            skipped.append({"requirement": rec.id, "reason": reason})
+            continue
+        swept.append((rec, doc, grading))
+    return swept, skipped
+
+
+def _speed_ranges(klass: str, fc: FlightCondition, eas: np.ndarray) -> np.ndarray:
+    out = np.full(eas.size, None, dtype=object)
+    tables = speed_range_tables(klass, fc.speeds)
+    if tables is None:
+        return out
+    for table in reversed(tables):  # Level 1 definitions last: they win where both apply
+        for name, lo, hi, closed in reversed(table):  # the first row that matches wins
+            out[((lo <= eas) & (eas < hi)) | (closed & (eas == hi))] = name
+    return out
+
+
+def _context(job: SweepJob, P: Points, metrics: dict[str, MetricArray], modes: dict, axes: frozenset[str]):
+    ac, fc = job.aircraft, job.condition
+    engines = fc.engines or ()
+    present = {name: b.present(name) for b in modes.values() for name in b.sigma}
+    return PointContext(
+        aircraft_class=ac.klass,
+        category=fc.category,
+        phase=fc.phase,
+        metrics=metrics,
+        altitude=P.altitude,
+        weight=P.weight,
+        speed_range=_speed_ranges(ac.klass, fc, P.V * np.sqrt(P.rho / RHO0)),
+        modes=present,
+        axes=axes,
+        required_level=fc.required_level,
+        controller=fc.controls.controller if fc.controls is not None else None,
+        engines=len(engines) if engines else None,
+        n_L=fc.limits.n_limit if fc.limits is not None else None,
+        part23_category=ac.part23_category,
+        propulsion=("propeller" if any(e.propeller for e in engines) else "jet") if engines else None,
+    )
+
+
+def _flight(P: Points) -> dict[str, np.ndarray]:
+    return {
+        "speed": P.V,
+        "altitude": P.altitude,
+        "weight": P.weight,
+        "cg_shift": P.cg,
+        "mach": P.mach,
+        "qbar": P.qbar,
+        "equivalent_airspeed": P.V * np.sqrt(P.rho / RHO0),
+        "CL": P.aero["CL"],
+        "alpha": np.degrees(P.alpha0),
+    }
+
+
+FLIGHT_UNITS = {
+    "speed": "ft/s",
+    "altitude": "ft",
+    "weight": "lbf",
+    "cg_shift": "dimensionless",
+    "mach": "dimensionless",
+    "qbar": "lbf/ft^2",
+    "equivalent_airspeed": "ft/s",
+    "CL": "dimensionless",
+    "alpha": "deg",
+}
+
+
+def evaluate_block(job: SweepJob, index: np.ndarray) -> SweepResult:
+    """Everything about the grid points ``index``."""
+    ac, fc = job.aircraft, job.condition
+    P = points(ac, fc, job.grid, index, job.cg_ref)
+    with np.errstate(all="ignore"):
+        lon: StackedModel | None = longitudinal(ac, P) if fc.has_longitudinal else None
+        lat: StackedModel | None = lateral(ac, P) if fc.has_lateral else None
+        metrics, modes = modal_metrics(lon, lat)
+        metrics.update(roll_metrics(fc, lat))
+    axes = frozenset(a for a, m in (("longitudinal", lon), ("lateral", lat)) if m is not None)
+    for name in SWEPT:  # an axis without data: its metrics are not available
+        if name not in metrics:
+            metrics[name] = MetricArray(np.full(P.size, np.nan), DECLARED[name], "no model of this axis")
+    ctx = _context(job, P, metrics, modes, axes)
+    findings = {rec.id: evaluate_record_arrays(rec, grading, ctx) for rec, _doc, grading in job.records}
+    return SweepResult(_flight(P), metrics, findings)
+
+
+_JOB: SweepJob | None = None
+
+
+def _init(job: SweepJob) -> None:
+    global _JOB
+    _JOB = job
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+
+def _work(index: np.ndarray) -> SweepResult:
+    assert _JOB is not None
+    return evaluate_block(_JOB, index)
+
+
+def _merge_findings(parts: list[RecordArrays]) -> RecordArrays:
+    reasons: list[str] = []
+    remapped = []
+    for p in parts:
+        for r in p.reasons:
+            if r not in reasons:
+                reasons.append(r)
+        lut = np.array([reasons.index(r) for r in p.reasons] + [-1], dtype=np.int32)
+        remapped.append(lut[p.reason])  # -1 indexes the trailing -1
+    cat = lambda k: np.concatenate([getattr(p, k) for p in parts])  # noqa: E731
+    return RecordArrays(cat("status"), cat("level"), cat("margin"), cat("value"), cat("case"),
+                        np.concatenate(remapped), reasons)
+
+
+def _merge(parts: list[SweepResult]) -> SweepResult:
+    flight = {k: np.concatenate([p.flight[k] for p in parts]) for k in parts[0].flight}
+    metrics = {}
+    for k, m in parts[0].metrics.items():
+        why = next((p.metrics[k].reason for p in parts if p.metrics[k].reason), "")
+        metrics[k] = MetricArray(np.concatenate([p.metrics[k].value for p in parts]), m.unit, why)
+    findings = {k: _merge_findings([p.findings[k] for p in parts]) for k in parts[0].findings}
+    return SweepResult(flight, metrics, findings)
+
+
+def run_sweep(job: SweepJob, workers: int = 1, progress: Callable[[int], Any] | None = None) -> SweepResult:
+    """Evaluate every grid point; ``progress(n)`` is called as blocks of n points finish."""
+    n = job.grid.size
+    blocks = [np.arange(i, min(i + BLOCK, n)) for i in range(0, n, BLOCK)]
+    parts: list[SweepResult] = []
+    if workers <= 1 or len(blocks) == 1:
+        for b in blocks:
+            parts.append(evaluate_block(job, b))
+            if progress:
+                progress(b.size)
+        return _merge(parts)
+    with ProcessPoolExecutor(max_workers=workers, initializer=_init, initargs=(job,)) as pool:
+        for b, part in zip(blocks, pool.map(_work, blocks)):
+            parts.append(part)
+            if progress:
+                progress(b.size)
+    return _merge(parts)
+
