@@ -18,18 +18,21 @@ import numpy as np
 from .aircraft import Aircraft, FlightCondition
 from .catalogue import Catalogue, Record
 from .evaluate import applicable_records
-from .metrics import DECLARED
+from .metrics import DECLARED, PENDING
 from .performance import RHO0
 from .roll import speed_range_tables
 from .sweep import Grid, Points, points
 from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
+from .sweep_engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
 from .sweep_metrics import SWEPT_MODAL, SWEPT_ROLL, MetricArray, modal_metrics, roll_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
 
 __all__ = ["SweepJob", "SweepResult", "run_sweep", "BLOCK", "SWEPT", "swept_records"]
 
 BLOCK = 4096
-SWEPT = frozenset((*SWEPT_MODAL, *SWEPT_ROLL))
+SWEPT = frozenset((*SWEPT_MODAL, *SWEPT_ROLL, *SWEPT_ENGINE_OUT))
+#: what the sweep can evaluate: its own metrics, and those no version computes yet (not evaluated, as in check)
+EVALUABLE = SWEPT | frozenset(PENDING)
 
 
 @dataclass(frozen=True)
@@ -57,7 +60,7 @@ def swept_records(catalogue: Catalogue, basis: tuple[str, ...]) -> tuple[list, l
         if rec.kind == "qualitative":
             skipped.append({"requirement": rec.id, "reason": "qualitative requirement (no number to sweep)"})
             continue
-        other = [m for m in rec.metrics if m not in SWEPT]
+        other = [m for m in rec.metrics if m not in EVALUABLE]
         if other:
             reason = f"needs {', '.join(other)}, not computed by the sweep (use workbench check)"
             skipped.append({"requirement": rec.id, "reason": reason})
@@ -136,10 +139,13 @@ def evaluate_block(job: SweepJob, index: np.ndarray) -> SweepResult:
         lat: StackedModel | None = lateral(ac, P) if fc.has_lateral else None
         metrics, modes = modal_metrics(lon, lat)
         metrics.update(roll_metrics(fc, lat))
+        metrics.update(engine_out_metrics(fc, P, lat))
     axes = frozenset(a for a, m in (("longitudinal", lon), ("lateral", lat)) if m is not None)
     for name in SWEPT:  # an axis without data: its metrics are not available
         if name not in metrics:
             metrics[name] = MetricArray(np.full(P.size, np.nan), DECLARED[name], "no model of this axis")
+    for name, (unit, needs) in PENDING.items():
+        metrics[name] = MetricArray(np.full(P.size, np.nan), unit, f"needs {needs}")
     ctx = _context(job, P, metrics, modes, axes)
     findings = {rec.id: evaluate_record_arrays(rec, grading, ctx) for rec, _doc, grading in job.records}
     return SweepResult(_flight(P), metrics, findings)
