@@ -631,3 +631,4 @@ def main(argv: list[str] | None = None) -> int:
 def entry() -> None:
     sys.exit(main())
 from . import cli_jsbsim  # noqa: E402, F401  (registers `import-jsbsim`)
+from . import cli_sweep  # noqa: E402, F401  (registers `sweep`)

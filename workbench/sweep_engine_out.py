@@ -162,7 +162,7 @@ def engine_out_metrics(fc: FlightCondition, P: Points, lat: StackedModel | None)
         unit = [_forcing(P, _moment(e, V0, eo.drag_yaw_factor)) for e in engines]
         level = [np.linalg.solve(M, -f[:, :, None])[:, 2, 0] for f in unit]
         crit = np.argmax(np.abs(np.array(level)), axis=0)  # first listed on ties, as max()
-        f_crit = np.choose(crit, unit)
+        f_crit = np.stack(unit)[crit, np.arange(P.size)]
         y_sign = np.choose(crit, [math.copysign(1.0, e.y) for e in engines])
         bank = -y_sign * eo.bank_max
         return _metrics(fc, P, lat, M, f_crit, crit, bank, singular)

@@ -1,0 +1,130 @@
+"""The ``workbench sweep`` command (registered on the main command group)."""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import click
+
+from .cli import _catalogue, _catalogue_option, _console, _write_atomic, cli
+from .database import resolve_aircraft
+from .errors import WorkbenchError
+from .results import dumps
+from .sweep import SweepError, make_grid, parse_vary, sweep_condition
+from .units import UnitParseError, to_internal
+
+__all__ = ["sweep_cmd"]
+
+
+def _out_file(path: str | None, option: str) -> None:
+    if path is not None and Path(path).is_dir():
+        raise WorkbenchError(f"{option} {path!r}: is a folder, expected a file name")
+
+
+def _cg_ref(text: str | None, varies) -> float | None:
+    if not any(v.name == "cg" for v in varies):
+        if text is not None:
+            raise SweepError("--cg-ref: only used with --vary cg=...")
+        return None
+    if text is None:
+        raise SweepError("--vary cg: needs --cg-ref, the centre of gravity of the condition's data (fraction of cbar)")
+    try:
+        return to_internal(text, "dimensionless")
+    except UnitParseError as exc:
+        raise SweepError(f"--cg-ref {text!r}: {exc}") from None
+
+
+def _summary(doc: dict) -> list[str]:
+    lines = [f"{doc['aircraft']} {doc['condition']['id']}: {doc['points']:,} points, "
+             f"{len(doc['requirements'])} requirements swept, {len(doc['not_swept'])} not swept"]
+    for r in doc["requirements"]:
+        w = r["worst"]
+        if w is None:
+            continue
+        grade = w["status"] if r["grading"] == "pass-fail" else (
+            f"Level {w['level']}" if w["level"] is not None else "worse than Level 3")
+        at = ", ".join(f"{k} {q['value']:.6g} {q['unit']}".replace(" dimensionless", "") for k, q in w["at"].items())
+        val = w["value"]["value"]
+        shown = "∞" if w["value"].get("infinite") else ("n/a" if val is None else f"{val:.4g}")
+        lines.append(f"  {r['requirement']}: worst {grade} ({w['metric']} {shown} {w['value']['unit']}) at {at}; "
+                     f"{sum(b['points'] for b in r['boundaries'])} boundary crossings")
+    return lines
+
+
+@cli.command("sweep")
+@click.argument("aircraft")
+@click.option("--condition", "condition", required=True, help="The condition whose derivatives are held.")
+@click.option("--vary", "varies", multiple=True, required=True,
+              help="NAME=START:STOP:N, NAME in speed, altitude, weight, cg (e.g. speed=200ft/s:400ft/s:100).")
+@click.option("--cg-ref", help="Centre of gravity of the condition's data, fraction of cbar (with --vary cg).")
+@click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the sweep document here.")
+@click.option("--table", "table_out", type=click.Path(dir_okay=False), help="Write one row per point (Parquet).")
+@click.option("--report", "report_dir", type=click.Path(file_okay=False), help="Write the HTML envelope report here.")
+@click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True, help="Processes.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@_catalogue_option
+def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: str | None, json_out: str | None,
+              table_out: str | None, report_dir: str | None, workers: int, quiet: bool,
+              catalogue_dir: str | None) -> None:
+    """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from .sweep_results import sweep_document, sweep_table, table_bytes
+    from .sweep_run import SweepJob, run_sweep, swept_records
+
+    grid = make_grid([parse_vary(v) for v in varies])
+    ref = _cg_ref(cg_ref, grid.varies)
+    for path, option in ((json_out, "--json"), (table_out, "--table")):
+        _out_file(path, option)
+    if report_dir is not None and Path(report_dir).exists() and not Path(report_dir).is_dir():
+        raise WorkbenchError(f"--report {report_dir!r}: exists and is not a folder")
+    ac = resolve_aircraft(aircraft)
+    fc = sweep_condition(ac, condition)
+    catalogue = _catalogue(catalogue_dir)
+    records, skipped = swept_records(catalogue, ac.basis)
+    job = SweepJob(ac, fc, grid, ref, tuple(records))
+    start = time.perf_counter()
+    columns = (TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with Progress(*columns, disable=quiet, transient=True, console=_console(stderr=True)) as bar:
+        task = bar.add_task("sweep", total=grid.size)
+        res = run_sweep(job, workers, progress=lambda n: bar.advance(task, n))
+    elapsed = time.perf_counter() - start
+    doc = sweep_document(job, res, catalogue, skipped)
+    outputs: list[tuple[str, str | bytes]] = []
+    if json_out:
+        outputs.append((json_out, dumps(doc)))
+    if table_out:
+        outputs.append((table_out, table_bytes(sweep_table(job, res))))
+    if report_dir:
+        from .sweep_report import render_sweep_report
+
+        outputs.append((os.path.join(report_dir, f"{ac.id}-{fc.id}-sweep.html"), render_sweep_report(doc, res, job)))
+    for path, content in outputs:  # everything is rendered before anything is written
+        _write(path, content)
+    for line in _summary(doc):
+        click.echo(line)
+    click.echo(f"evaluated in {elapsed:.2f} s ({grid.size / max(elapsed, 1e-9):,.0f} points/s, {workers} worker(s))",
+               err=True)
+    for path, _c in outputs:
+        click.echo(f"wrote {path}")
+
+
+def _write(path: str, content: str | bytes) -> None:
+    if isinstance(content, str):
+        _write_atomic(path, content)
+        return
+    import tempfile
+
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(content)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
