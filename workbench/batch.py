@@ -115,6 +115,37 @@ def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.nda
         out.sigma[name][rows] = np.maximum(a, b)
 
 
+_TIE = 1e-9
+
+
+def _choose(options: list, Pr: np.ndarray, states: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, list]:
+    """The assignment ``identify`` picks, per row: (option index, sure, admissible slots).
+
+    Scores are non-negative, so the best assignment ``identify`` enumerates (every mode
+    set with admissible participation; modes that fit no root left out) is, for each
+    option, its admissible slots; the third oscillatory mode cannot be left out (its pair
+    would be unexplained). A row is sure when one option scores best by more than a
+    rounding margin, or when the options tied for best keep the same slots."""
+    combined, signature, admissible = [], [], []
+    bits = {slot: 1 << i for i, slot in enumerate(sorted({(nm, sl) for opt in options for nm, sl in opt}))}
+    for opt in options:
+        scores = [(_slot_score(name, slot, Pr, states), _WEIGHT[slot[0]]) for name, slot in opt]
+        adm = [s >= ADMISSIBLE for s, _w in scores]
+        kept = sum(np.where(a, s * w, 0.0) for (s, w), a in zip(scores, adm)) / 4
+        if opt[0][0] == "third_oscillatory":
+            kept = np.where(adm[0], kept, -np.inf)
+        combined.append(kept)
+        signature.append(sum(np.where(a, bits[(nm, slot)], 0) for (nm, slot), a in zip(opt, adm)))
+        admissible.append(adm)
+    c, sig = np.array(combined), np.array(signature)
+    best = np.argmax(c, axis=0)
+    top = c[best, np.arange(c.shape[1])]
+    near = c >= top - _TIE
+    same = np.all(~near | (sig == sig[best, np.arange(c.shape[1])]), axis=0)
+    nothing = ~(top > 0)  # no admissible mode at all: identify reports only other modes
+    return best, same | nothing, admissible
+
+
 def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -> BatchModes:
     """Identify the modes of every matrix in ``A`` (canonical states of ``axis``)."""
     states = LON_STATES if axis == "longitudinal" else LAT_STATES
@@ -144,29 +175,11 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
         rows = np.nonzero((n_upper == pairs) & (n_real == 4 - 2 * pairs))[0]
         if rows.size == 0:
             continue
-        Pr = P[rows]
-        full, partial = [], []
-        for opt in options:
-            scores = [(_slot_score(name, slot, Pr, states), _WEIGHT[slot[0]]) for name, slot in opt]
-            ok = np.all([s >= ADMISSIBLE for s, _w in scores], axis=0)
-            total = sum(s * w for s, w in scores) / 4
-            kept = sum(np.where(s >= ADMISSIBLE, s * w, 0.0) for s, w in scores) / 4
-            full.append(np.where(ok, total, -np.inf))
-            # a variant leaving the inadmissible modes out (identify considers it); the
-            # third oscillatory mode itself cannot be left out (its pair would be unexplained)
-            if opt[0][0] == "third_oscillatory":
-                partial.append(np.where(~ok & (scores[0][0] >= ADMISSIBLE), kept, -np.inf))
-            else:
-                partial.append(np.where(~ok, kept, -np.inf))
-        full_a, partial_a = np.array(full), np.array(partial)
-        best = np.argmax(full_a, axis=0)
-        best_full = full_a[best, np.arange(rows.size)]
-        # any assignment of a single mode explains at most 2 of 4 roots (score <= 0.5)
-        sure = (best_full > 0.5) & (best_full > partial_a.max(axis=0))
+        best, sure, admissible = _choose(options, P[rows], states)
         for j, opt in enumerate(options):
-            sel = rows[sure & (best == j)]
-            for name, slot in opt:
-                _fill(out, name, slot, lam, sel, V)
+            sel = sure & (best == j)
+            for (name, slot), adm in zip(opt, admissible[j]):
+                _fill(out, name, slot, lam, rows[sel & adm], V)
         out.fallback[rows[sure]] = False
     for k in np.nonzero(out.fallback)[0]:
         tpl = template

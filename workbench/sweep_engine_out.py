@@ -87,10 +87,6 @@ def _parts(P: Points, lat: StackedModel, M: np.ndarray, f_unit: np.ndarray, phi:
     return _Parts(sol[:, :, 0], sol[:, :, 1], sol[:, :, 2])
 
 
-def _thrust_ratio(engine: Engine, V: np.ndarray, V0: np.ndarray) -> np.ndarray:
-    return np.ones_like(V) if engine.thrust is not None else V0 / V
-
-
 def _moment(engine: Engine, V0: np.ndarray, factor: float) -> np.ndarray:
     thrust = np.full_like(V0, engine.thrust) if engine.thrust is not None else engine.thrust_at(1.0) / V0
     return engine.y * thrust * (1.0 + factor)
@@ -114,6 +110,11 @@ def _pedal(rudder: Surface | None, qbar: np.ndarray, delta_r: np.ndarray) -> np.
     return None
 
 
+# halvings of the bracket: engine_out.vmc makes 80; after 64 (a bracket of at most 64 V0) the
+# midpoint no longer moves in double precision, so the result is the same
+_HALVINGS = 64
+
+
 def _bisect(excess, V0: np.ndarray, v_low: np.ndarray) -> np.ndarray:
     """engine_out.vmc over arrays: NaN = no speed satisfies the limit, -inf = holds down to v_low."""
     hi = V0.copy()
@@ -126,7 +127,7 @@ def _bisect(excess, V0: np.ndarray, v_low: np.ndarray) -> np.ndarray:
         bad |= more & (hi > 50 * V0)
     low_ok = excess(v_low) <= 0
     lo = v_low.copy()
-    for _ in range(80):
+    for _ in range(_HALVINGS):
         mid = 0.5 * (lo + hi)
         up = excess(mid) > 0
         lo = np.where(up, mid, lo)
@@ -180,7 +181,11 @@ def _metrics(fc, P, lat, M, f_crit, crit, bank, singular) -> dict[str, MetricArr
         for j, k in enumerate(("beta", "delta_a", "delta_r")):
             name = f"engine_out.{case}.{k}"
             out[name] = MetricArray(np.where(singular, np.nan, np.degrees(x[:, j])), "deg", "the engine-out trim is singular")
-    ratio_of = lambda V: np.choose(crit, [_thrust_ratio(e, V, V0) for e in engines])  # noqa: E731
+    prop = np.choose(crit, [e.thrust is None for e in engines])
+    if not prop.any():
+        ratio_of = lambda V: 1.0  # noqa: E731  (jets: thrust held)
+    else:
+        ratio_of = lambda V: np.where(prop, V0 / V, 1.0)  # noqa: E731  (propellers: eta P / V)
     _vmcs(fc, P, lat, M, f_crit, bank, ratio_of, singular, out)
     _derived(fc, P, trims, bank, singular, out)
     return out
@@ -200,36 +205,36 @@ def _vmcs(fc, P, lat, M, f_crit, bank, ratio_of, singular, out) -> None:
     else:
         pedal_why = "needs controls.rudder.feel or controls.rudder.hinge (the pedal-force model)"
     limits["pedal"] = (150.0 if pedal_ok else None, 2, lambda x: _pedal(rudder, P.qbar, x), pedal_why)
+    banks = [bank * k / 10 for k in range(10, -1, -1)]  # the last is wings level
+    parts = [_parts(P, lat, M, f_crit, phi) for phi in banks]
     for kind, (limit, j, q, why) in limits.items():
         for wings_level in (False, True):
             if kind != "rudder" and wings_level:
                 continue
-            name = "engine_out.vmc_wings_level" if wings_level else f"engine_out.vmc_{'pedal_force' if kind == 'pedal' else kind}"
+            short = "pedal_force" if kind == "pedal" else kind
+            name = "engine_out.vmc_wings_level" if wings_level else f"engine_out.vmc_{short}"
             if limit is None:
                 out[name] = _nan(P.size, name, why)
                 continue
-            banks = [np.zeros(P.size)] if wings_level else [bank * k / 10 for k in range(10, -1, -1)]
-            v = _lowest(P, lat, M, f_crit, banks, ratio_of, lambda x, j=j, q=q: np.abs(q(x[:, j])), limit)
+            v = _lowest(parts[-1:] if wings_level else parts, j, V0, ratio_of, q, limit)
             v = np.where(singular, np.nan, v)
-            low = np.isneginf(v)
-            kt = np.where(low, np.nan, v * eas / KT)
+            kt = np.where(np.isneginf(v), np.nan, v * eas / KT)
             reason = "a Vmc below 20 % of the speed of the point (outside the model's range), or no speed satisfies it"
             out[name] = MetricArray(kt, "kt", reason)
     _vmc_total(fc, out)
 
 
-def _lowest(P, lat, M, f_crit, banks, ratio_of, quantity, limit) -> np.ndarray:
+def _lowest(parts: list[_Parts], j: int, V0: np.ndarray, ratio_of, quantity, limit: float) -> np.ndarray:
     """Lowest Vmc over the bank angles; -inf when any bank holds down to 0.2 V0 (check: None)."""
-    V0 = lat.V
-    best = np.full(P.size, np.inf)
-    any_low = np.zeros(P.size, dtype=bool)
-    any_bad = np.zeros(P.size, dtype=bool)
-    for phi in banks:
-        parts = _parts(P, lat, M, f_crit, phi)
+    best = np.full(V0.size, np.inf)
+    any_low = np.zeros(V0.size, dtype=bool)
+    any_bad = np.zeros(V0.size, dtype=bool)
+    V0sq = V0 * V0
+    for part in parts:
+        a, b, c = part.a[:, j], part.b[:, j], part.c[:, j]
 
-        def excess(V, parts=parts):
-            k = (V / V0) ** 2
-            return quantity(parts.at(k, ratio_of(V))) - limit
+        def excess(V, a=a, b=b, c=c):
+            return np.abs(quantity(a + (b + c * ratio_of(V)) * (V0sq / (V * V)))) - limit
 
         v = _bisect(excess, V0, 0.2 * V0)
         any_low |= np.isneginf(v)
