@@ -5,8 +5,8 @@ A metric is a float array: a finite number, ``+inf`` for an infinite value (a co
 mode's time to double, a bank never reached) or NaN where it cannot be computed, with one
 reason string for those points. The roll response is the same recurrence as
 ``scipy.signal.lsim`` (zero-order hold of the full-aileron step, the matrix exponential of
-each point's model), stepped for all points at once; crossing times are interpolated
-between samples exactly as ``RollResponse.time_to`` does.
+each point's model), stepped for all points at once (:mod:`workbench.sweep_roll`);
+crossing times are interpolated between samples exactly as ``RollResponse.time_to`` does.
 """
 
 from __future__ import annotations
@@ -15,12 +15,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import linalg
 
 from .aircraft import FlightCondition
 from .batch import BatchModes, batch_modes
-from .roll import DT, T_MAX
 from .sweep_models import StackedModel
+from .sweep_roll import roll_step_metrics
 from .units import G0
 
 __all__ = ["MetricArray", "modal_metrics", "roll_metrics", "SWEPT_MODAL", "SWEPT_ROLL", "ROLL_ANGLES"]
@@ -167,58 +166,6 @@ def _aileron_problem(fc: FlightCondition, lat: StackedModel | None) -> str | Non
     return None
 
 
-def _history(lat: StackedModel, amp: float) -> tuple[np.ndarray, np.ndarray]:
-    """Body-axis bank angle and roll rate, [T, N], of the full-aileron step (lsim's ZOH recurrence)."""
-    n = lat.A.shape[0]
-    steps = np.arange(0.0, T_MAX + DT / 2, DT).size
-    M = np.zeros((n, 5, 5))
-    M[:, :4, :4] = lat.A * DT
-    M[:, :4, 4] = lat.B[:, :, 0] * DT
-    expMT = linalg.expm(np.swapaxes(M, 1, 2))
-    Ad = np.ascontiguousarray(expMT[:, :4, :4])
-    g = amp * expMT[:, 4, :4]
-    s, c = np.sin(lat.alpha0), np.cos(lat.alpha0)
-    phi = np.zeros((steps, n))
-    p = np.zeros((steps, n))
-    x = np.zeros((n, 1, 4))
-    for i in range(1, steps):  # a loop over time samples; every point advances at once
-        x = np.matmul(x, Ad)
-        x[:, 0, :] += g
-        phi[i] = x[:, 0, 3]
-        p[i] = c * x[:, 0, 1] - s * x[:, 0, 2]
-    return phi, p
-
-
-def _time_to(phi_abs: np.ndarray, t: np.ndarray, bank_deg: float) -> np.ndarray:
-    target = math.radians(bank_deg)
-    hit = phi_abs >= target
-    i = np.argmax(hit, axis=0)
-    cols = np.arange(phi_abs.shape[1])
-    im1 = np.maximum(i - 1, 0)
-    a0, a1 = phi_abs[im1, cols], phi_abs[i, cols]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        tt = t[im1] + (target - a0) * (t[i] - t[im1]) / (a1 - a0)
-    tt = np.where(i == 0, 0.0, tt)
-    return np.where(hit.any(axis=0), tt, np.inf)
-
-
-def _ratio(phi: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """RollResponse.roll_rate_ratio over columns."""
-    last = phi[-1]
-    sign = np.where(last == 0, 1.0, np.sign(last))
-    q = p * sign
-    dp = np.diff(q, axis=0)
-    peak = (dp[:-1] > 0) & (dp[1:] <= 0)
-    k = np.argmax(peak, axis=0) + 1
-    rows = np.arange(peak.shape[0])[:, None]
-    low = (dp[:-1] < 0) & (dp[1:] >= 0) & (rows >= k[None, :])
-    m = np.argmax(low, axis=0) + 1
-    cols = np.arange(q.shape[1])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        r = 100.0 * q[m, cols] / q[k, cols]
-    return np.where(peak.any(axis=0) & low.any(axis=0), r, 100.0)
-
-
 def roll_metrics(fc: FlightCondition, lat: StackedModel | None) -> dict[str, MetricArray]:
     n = lat.A.shape[0] if lat is not None else 0
     why = _aileron_problem(fc, lat)
@@ -230,9 +177,7 @@ def roll_metrics(fc: FlightCondition, lat: StackedModel | None) -> dict[str, Met
     assert fc.controls is not None and fc.controls.aileron is not None
     amp = fc.controls.aileron.travel(1.0)
     assert amp is not None
-    phi, p = _history(lat, amp)
-    t = np.arange(0.0, T_MAX + DT / 2, DT)
-    phi_abs = np.abs(phi)
-    out = {k: _m(_time_to(phi_abs, t, a), "s", "") for k, a in ROLL_ANGLES.items()}
-    out["roll_rate_oscillation.ratio"] = _m(_ratio(phi, p), "percent", "")
+    times, ratio = roll_step_metrics(lat, amp, list(ROLL_ANGLES.values()))
+    out = {k: _m(times[j], "s", "") for j, k in enumerate(ROLL_ANGLES)}
+    out["roll_rate_oscillation.ratio"] = _m(ratio, "percent", "")
     return out

@@ -22,14 +22,14 @@ from .metrics import DECLARED, PENDING
 from .performance import RHO0
 from .roll import speed_range_tables
 from .sweep import Grid, Points, points
-from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
 from .sweep_engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
+from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
 from .sweep_metrics import SWEPT_MODAL, SWEPT_ROLL, MetricArray, modal_metrics, roll_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
 
 __all__ = ["SweepJob", "SweepResult", "run_sweep", "BLOCK", "SWEPT", "swept_records"]
 
-BLOCK = 4096
+BLOCK = 8192
 SWEPT = frozenset((*SWEPT_MODAL, *SWEPT_ROLL, *SWEPT_ENGINE_OUT))
 #: what the sweep can evaluate: its own metrics, and those no version computes yet (not evaluated, as in check)
 EVALUABLE = SWEPT | frozenset(PENDING)
