@@ -630,7 +630,5 @@ def main(argv: list[str] | None = None) -> int:
 
 def entry() -> None:
     sys.exit(main())
-from . import (
-    cli_jsbsim,  # noqa: E402, F401  (registers `import-jsbsim`)
-    cli_sweep,  # noqa: E402, F401  (registers `sweep`)
-)
+from . import cli_jsbsim  # noqa: E402, F401, I001  (registers `import-jsbsim`)
+from . import cli_sweep  # noqa: E402, F401, I001  (registers `sweep`)

@@ -13,7 +13,9 @@ run on all points at once.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -180,8 +182,10 @@ def _metrics(fc, P, lat, M, f_crit, crit, bank, singular) -> dict[str, MetricArr
         trims[case] = x
         for j, k in enumerate(("beta", "delta_a", "delta_r")):
             name = f"engine_out.{case}.{k}"
-            out[name] = MetricArray(np.where(singular, np.nan, np.degrees(x[:, j])), "deg", "the engine-out trim is singular")
+            value = np.where(singular, np.nan, np.degrees(x[:, j]))
+            out[name] = MetricArray(value, "deg", "the engine-out trim is singular")
     prop = np.choose(crit, [e.thrust is None for e in engines])
+    ratio_of: Callable[[np.ndarray], Any]
     if not prop.any():
         ratio_of = lambda V: 1.0  # noqa: E731  (jets: thrust held)
     else:

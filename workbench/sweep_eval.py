@@ -185,7 +185,7 @@ class PointContext:
     metrics: dict[str, MetricArray]
     altitude: np.ndarray
     weight: np.ndarray
-    speed_range: np.ndarray  # object array: "VL" | "L" | "M" | "H" | None
+    speed_range: np.ndarray  # "VL" | "L" | "M" | "H", or "" where the speeds needed are missing
     modes: dict[str, np.ndarray]  # mode name -> present (bool)
     axes: frozenset[str]
     required_level: int = 1
@@ -277,9 +277,9 @@ def _applies(a: Any, ctx: PointContext, todo: np.ndarray) -> list[tuple[np.ndarr
             continue
         v = getattr(ctx, name)
         if name == "speed_range":
-            none = todo & np.equal(v, None)
+            none = todo & (v == "")
             out.append((none, NE, f"needs {_NEEDS[name]}"))
-            bad = todo & ~none & ~np.isin(v.astype(str), allowed)
+            bad = todo & ~none & ~np.isin(v, allowed)
             out.append((bad, NA, f"applies to speed range {', '.join(allowed)}"))
             todo = todo & ~none & ~bad
         elif v is None:

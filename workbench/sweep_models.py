@@ -98,13 +98,13 @@ def lateral(ac: Aircraft, P: Points) -> StackedModel:
     L = _moments(d, "Cl", qS * b, b, U, i["Ixx"])
     N = _moments(d, "Cn", qS * b, b, U, i["Izz"])
     th0 = P.gamma0
-    A = np.zeros((n, 4, 4))
+    A: np.ndarray = np.zeros((n, 4, 4))
     A[:, 0] = np.stack([Yv, Yp / U, (Yr - U) / U, G0 * np.cos(th0) / U], axis=1)
     A[:, 1, :3] = np.stack(L[:3], axis=1)
     A[:, 2, :3] = np.stack(N[:3], axis=1)
     A[:, 3, 1] = 1.0
     A[:, 3, 2] = np.tan(th0)
-    B = np.zeros((n, 4, 2))
+    B: np.ndarray = np.zeros((n, 4, 2))
     B[:, 0] = np.stack([Yda / U, Ydr / U], axis=1)
     B[:, 1] = np.stack(L[3:], axis=1)
     B[:, 2] = np.stack(N[3:], axis=1)

@@ -70,7 +70,7 @@ def swept_records(catalogue: Catalogue, basis: tuple[str, ...]) -> tuple[list, l
 
 
 def _speed_ranges(klass: str, fc: FlightCondition, eas: np.ndarray) -> np.ndarray:
-    out = np.full(eas.size, None, dtype=object)
+    out = np.full(eas.size, "", dtype="<U2")
     tables = speed_range_tables(klass, fc.speeds)
     if tables is None:
         return out
