@@ -1,0 +1,285 @@
+"""Envelope sweeps (`workbench sweep`): a sweep point is the condition `workbench check`
+evaluates; the document is deterministic; bad specifications fail cleanly."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from simpleeval import EvalWithCompoundTypes
+
+from workbench.aircraft import load_aircraft
+from workbench.atmosphere import isa
+from workbench.catalogue import FUNCTIONS, load_catalogue
+from workbench.cli import main
+from workbench.database import embedded_path
+from workbench.linear_model import lateral, longitudinal
+from workbench.sweep import Vary, make_grid, parse_vary, points, sweep_condition
+from workbench.sweep_eval import STATUS_CODES, WORSE, VectorFormula
+from workbench.sweep_models import lateral as stacked_lateral
+from workbench.sweep_models import longitudinal as stacked_longitudinal
+from workbench.sweep_run import SweepJob, run_sweep, swept_records
+
+# (aircraft, condition): modal, roll performance (navion, cessna), engine out (cessna: propellers, 747: jets)
+CASES = [("navion", "nominal-ND"), ("cessna-310", "cruise"), ("cessna-310", "approach"), ("boeing-747-100", "FC2-ND")]
+
+
+def _raw(aid: str) -> dict:
+    return yaml.safe_load(embedded_path(aid).read_text())
+
+
+def _condition(raw: dict, cid: str) -> dict:
+    return next(c for c in raw["conditions"] if c["id"] == cid)
+
+
+def _consistent_file(tmp_path: Path, aid: str, cid: str, scale=(0.0, 0.0, 1.0)) -> tuple[Path, dict]:
+    """A copy of the aircraft file whose condition ``cid`` is what the sweep makes of the
+    original at speed + dV, altitude + dh, weight * k (ISA, trim CL, the stated trim rules),
+    written as an ordinary condition for `workbench check`. Returns the file and the point."""
+    ac = load_aircraft(embedded_path(aid))
+    fc = ac.condition(cid)
+    raw = _raw(aid)
+    c = _condition(raw, cid)
+    dV, dh, k = scale
+    V, h, W = fc.V + dV, fc.altitude + dh, fc.weight * k
+    q = 0.5 * isa(h).rho * V * V
+    aero = dict(fc.aero)
+    CL = W * math.cos(fc.gamma0) / (q * ac.S)
+    dCL = CL - aero["CL"]
+    alpha = fc.alpha0 + dCL / aero["CL_alpha"]
+    body = fc.inertia.rotated(fc.alpha0, "body")
+    c.update(altitude=f"{h!r} ft", speed=f"{V!r} ft/s", weight=f"{W!r} lbf")
+    c.pop("qbar", None)
+    c.pop("mach", None)
+    c.pop("mass", None)
+    c["trim"] = {"alpha": f"{math.degrees(alpha)!r} deg", "gamma": f"{math.degrees(fc.gamma0)!r} deg"}
+    m = W / fc.weight  # radii of gyration held
+    c["inertia"] = {"axes": "body", "Ixx": body.Ixx * m, "Iyy": body.Iyy * m, "Izz": body.Izz * m, "Ixz": body.Ixz * m}
+    c["aero"]["CL"] = CL
+    c["aero"]["CD"] = aero["CD"] + dCL * aero["CD_alpha"] / aero["CL_alpha"]
+    path = tmp_path / f"{aid}.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return path, {"speed": V, "altitude": h, "weight": W}
+
+
+def _run(args: list[str], capsys) -> tuple[int, str, str]:
+    rc = main(args)
+    out = capsys.readouterr()
+    return rc, out.out, out.err
+
+
+@pytest.mark.parametrize("aid,cid", CASES)
+def test_point_equals_check(tmp_path, capsys, aid, cid):
+    """A one-point sweep at the condition gives exactly check's findings: status, Level,
+    metric value and margin, as written in the JSON documents."""
+    path, pt = _consistent_file(tmp_path, aid, cid)
+    assert _run(["check", str(path), "--json", str(tmp_path / "check.json")], capsys)[0] == 0
+    varies = [f"{n}={pt[n]!r}:{pt[n]!r}:1" for n in ("speed", "altitude", "weight")]
+    args = ["sweep", str(path), "--condition", cid, "--json", str(tmp_path / "sweep.json"), "--quiet"]
+    rc, _out, err = _run(args + [a for v in varies for a in ("--vary", v)], capsys)
+    assert rc == 0, err
+    check = json.loads((tmp_path / "check.json").read_text())
+    sweep = json.loads((tmp_path / "sweep.json").read_text())
+    findings = {f["requirement"]: f for f in _condition(check, cid)["findings"]}
+    assert sweep["points"] == 1 and len(sweep["requirements"]) > 20
+    evaluated = 0
+    for r in sweep["requirements"]:
+        f = findings[r["requirement"]]
+        status = next(s for s, n in r["counts"].items() if n)
+        assert status == f["status"], (r["requirement"], r["reasons"], f["reason"])
+        if status in ("pass", "fail"):
+            evaluated += 1
+            w = r["worst"]
+            assert (w["status"], w["level"], w["margin"]) == (f["status"], f["level"], f["margin"]), r["requirement"]
+            assert (w["metric"], w["value"]["value"], w["value"]["unit"]) == (f["metric"], f["value"], f["unit"])
+    assert evaluated >= 10
+
+
+def _per_point(aid: str, cid: str, path: Path, pt: dict) -> tuple[dict, dict]:
+    """(sweep findings at the point as arrays, check's findings of the file's condition)."""
+    from workbench.analysis import analyse_condition
+    from workbench.results import condition_results
+
+    ref = load_aircraft(embedded_path(aid))
+    fc = sweep_condition(ref, cid)
+    grid = make_grid([Vary(n, pt[n], pt[n], 1) for n in ("speed", "altitude", "weight")])
+    cat = load_catalogue()
+    recs, _skipped = swept_records(cat, ref.basis)
+    res = run_sweep(SweepJob(ref, fc, grid, None, tuple(recs)))
+    ac = load_aircraft(path)
+    doc = condition_results(analyse_condition(ac, ac.condition(cid)), cat)
+    return res.findings, {f["requirement"]: f for f in doc["findings"]}
+
+
+@pytest.mark.parametrize("aid,cid", CASES)
+def test_off_condition_point_equals_written_condition(tmp_path, aid, cid):
+    """Away from the condition (faster, higher, 10 % heavier) the sweep point is the
+    condition the documented rules give, written out and checked one by one."""
+    path, pt = _consistent_file(tmp_path, aid, cid, (20.0, 2000.0, 1.1))
+    findings, check = _per_point(aid, cid, path, pt)
+    n_eval = 0
+    for rid, ra in findings.items():
+        f = check[rid]
+        assert STATUS_CODES[ra.status[0]] == f["status"], rid
+        if f["status"] in ("pass", "fail"):
+            n_eval += 1
+            level = None if ra.level[0] in (0, WORSE) else int(ra.level[0])
+            assert level == f["level"], rid
+            if f["value"] is not None:
+                assert ra.value[0] == pytest.approx(f["value"], rel=1e-9), rid
+            if f["margin"] is not None:
+                assert ra.margin[0] == pytest.approx(f["margin"], rel=1e-8, abs=1e-12), rid
+    assert n_eval >= 10
+
+
+def test_stacked_models_equal_linear_model():
+    """Stacked matrices equal linear_model's of the same condition, entry for entry."""
+    ac = load_aircraft(embedded_path("navion"))
+    fc = sweep_condition(ac, "nominal-ND")
+    q = 0.5 * isa(fc.altitude).rho * fc.V**2
+    import dataclasses
+
+    aero = dict(fc.aero, CL=fc.weight / (q * ac.S))
+    fc2 = dataclasses.replace(fc, aero=aero, qbar=q, rho=isa(fc.altitude).rho, mach=fc.V / isa(fc.altitude).a)
+    grid = make_grid([Vary("speed", fc.V, fc.V, 1)])
+    P = points(ac, fc2, grid, np.arange(1), None)
+    for stacked, single in ((stacked_longitudinal, longitudinal), (stacked_lateral, lateral)):
+        s, m = stacked(ac, P), single(ac, fc2)
+        np.testing.assert_allclose(s.A[0], m.A, rtol=1e-14, atol=1e-300)
+        np.testing.assert_allclose(s.B[0], m.B, rtol=1e-14, atol=1e-300)
+
+
+def test_cg_shift_formulas(tmp_path):
+    """A cg shift by dh: Cm_alpha + dh CL_alpha, ... (the documented transfer); at the
+    neutral point h_n = h - Cm_alpha/CL_alpha the static stability vanishes; the sweep point
+    equals the file with the shifted derivatives written out."""
+    ac = load_aircraft(embedded_path("navion"))
+    fc = sweep_condition(ac, "nominal-ND")
+    d = fc.aero
+    h_ref = 0.295
+    h_n = h_ref - d["Cm_alpha"] / d["CL_alpha"]
+    grid = make_grid([Vary("cg", h_ref, h_n, 5)])
+    P = points(ac, fc, grid, np.arange(5), h_ref)
+    e = (h_n - h_ref) * ac.cbar / ac.b
+    assert P.aero["Cm_alpha"][-1] == pytest.approx(0.0, abs=1e-15)
+    dh = h_n - h_ref
+    want_cmq = d["Cm_q"] + dh * d["CL_q"] - 2 * dh * d["Cm_alpha"] - 2 * dh * dh * d["CL_alpha"]
+    assert P.aero["Cm_q"][-1] == pytest.approx(want_cmq, rel=1e-14)
+    assert P.aero["Cn_beta"][-1] == pytest.approx(d["Cn_beta"] + e * d["CY_beta"], rel=1e-14)
+    assert P.aero["Cl_p"][-1] == d["Cl_p"]  # no rolling-moment arm changes
+    assert P.aero["Cm_alpha"][0] == d["Cm_alpha"] and P.aero["Cm_q"][0] == d["Cm_q"]
+
+
+def test_vector_formula_matches_simpleeval():
+    """Every limit formula of the catalogue, over arrays, equals simpleeval point by point."""
+    cat = load_catalogue()
+    rng = np.random.default_rng(3)
+    n = 50
+    seen = 0
+    for rec in cat.records():
+        exprs = list(rec.let.values())
+        for case in rec.all_cases():
+            for conds in case.levels.values():
+                exprs += [lim for c in conds for lim in (c.min, c.max) if isinstance(lim, str)]
+        if not exprs:
+            continue
+        names = {m: rng.uniform(0.1, 30.0, n) for m in rec.metrics}
+        names.update(n_L=3.5, weight=rng.uniform(2000, 9000, n), altitude=rng.uniform(0, 3e4, n))
+        names.update(aircraft_class="III", category="C", phase="PA", inf=math.inf)
+        ev = VectorFormula(dict(names), n)
+        for key, expr in rec.let.items():
+            ev.names[key] = ev(expr)
+        for expr in exprs:
+            got = np.broadcast_to(ev(expr), (n,))
+            for k in range(n):
+                scalar = {}
+                for name, v in names.items():
+                    scalar[name] = v[k] if isinstance(v, np.ndarray) else v
+                se = EvalWithCompoundTypes(names=_namespaced(scalar), functions=dict(FUNCTIONS))
+                for key, lexpr in rec.let.items():
+                    se.names[key] = se.eval(lexpr)
+                assert got[k] == pytest.approx(se.eval(expr), rel=1e-12), (rec.id, expr)
+            seen += 1
+    assert seen >= 20
+
+
+def _namespaced(flat: dict) -> dict:
+    from types import SimpleNamespace
+
+    out: dict = {}
+    groups: dict = {}
+    for k, v in flat.items():
+        head, dot, tail = k.partition(".")
+        if dot:
+            groups.setdefault(head, {})[tail] = float(v)
+        else:
+            out[k] = float(v) if isinstance(v, np.floating) else v
+    out.update({h: SimpleNamespace(**a) for h, a in groups.items()})
+    return out
+
+
+def test_deterministic_across_runs_and_workers(tmp_path, capsys):
+    """More points than one block (8,192): JSON and Parquet byte-identical with 1 and 2
+    workers and across runs."""
+    args = ["sweep", "navion", "--condition", "nominal-ND", "--vary", "speed=120ft/s:260ft/s:101",
+            "--vary", "altitude=0ft:10000ft:9", "--vary", "weight=2200lbf:3000lbf:10", "--quiet"]
+    outs = []
+    for run, workers in enumerate((1, 2, 2)):
+        j, t = tmp_path / f"s{run}.json", tmp_path / f"s{run}.parquet"
+        rc, _o, err = _run([*args, "--workers", str(workers), "--json", str(j), "--table", str(t)], capsys)
+        assert rc == 0, err
+        outs.append((j.read_bytes(), t.read_bytes()))
+    assert outs[0] == outs[1] == outs[2]
+    doc = json.loads(outs[0][0])
+    assert doc["points"] == 101 * 9 * 10
+    import pandas as pd
+
+    df = pd.read_parquet(tmp_path / "s0.parquet")
+    assert len(df) == doc["points"] and "speed [ft/s]" in df and "roll_performance.time_to_bank_30 [s]" in df
+    # the table and the document agree: the worst Level of Table VI is the table's maximum
+    r = next(x for x in doc["requirements"] if x["requirement"] == "MIL-F-8785C 3.3.1.1")
+    lv = df["MIL-F-8785C 3.3.1.1: level"]
+    assert r["levels"]["1"] == int((lv == 1).sum()) and r["levels"]["2"] == int((lv == 2).sum())
+
+
+@pytest.mark.parametrize(
+    "extra,key",
+    [
+        (["--vary", "speed"], "speed"),
+        (["--vary", "speed=100:200"], "speed=100:200"),
+        (["--vary", "speed=fast:200:3"], "speed=fast:200:3"),
+        (["--vary", "mass=1:2:3"], "mass"),
+        (["--vary", "speed=100ft:200ft:3"], "speed=100ft:200ft:3"),
+        (["--vary", "speed=100:200:0"], "speed=100:200:0"),
+        (["--vary", "speed=100:200:2.5"], "speed=100:200:2.5"),
+        (["--vary", "speed=100:200:3", "--vary", "speed=100:200:3"], "speed"),
+        (["--vary", "cg=0.2:0.3:3"], "--cg-ref"),
+        (["--vary", "speed=100kt:200kt:3", "--condition", "cruise"], "cruise"),
+    ],
+)
+def test_bad_specifications(tmp_path, capsys, extra, key):
+    out = tmp_path / "o.json"
+    args = ["sweep", "navion", "--condition", "nominal-ND", "--json", str(out), "--quiet", *extra]
+    if "--condition" in extra:
+        args = ["sweep", "navion", "--json", str(out), "--quiet", *extra]
+    rc, stdout, err = _run(args, capsys)
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert rc == 2 and len(lines) == 1 and key in lines[0], err
+    assert "Traceback" not in err and not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_dimensional_condition_refused(tmp_path, capsys):
+    rc, _o, err = _run(["sweep", "boeing-747-100", "--condition", "FC2", "--vary", "speed=200:300:3",
+                        "--json", str(tmp_path / "o.json")], capsys)
+    assert rc == 2 and "cannot be re-scaled" in err and "FC2-ND" in err and not (tmp_path / "o.json").exists()
+
+
+def test_parse_vary_units():
+    v = parse_vary("speed=100kt:200kt:11")
+    assert v.start == pytest.approx(168.78099, rel=1e-6) and v.n == 11
+    assert parse_vary("altitude=0m:3000m:2").stop == pytest.approx(3000 / 0.3048)
+    assert parse_vary("weight=20000N:30000N:2").start == pytest.approx(20000 / 4.4482216152605)
