@@ -79,7 +79,8 @@ def _groups(job: SweepJob, res: SweepResult, doc: dict[str, Any]) -> list[MapGro
             title = ids[0] if len(ids) == 1 else f"{ids[0]} (+{len(ids) - 1})"
             worst = "; worst over " + ", ".join(f"{v.name} {v.start:g}–{v.stop:g} {v.unit}" for v in others)
             caption = f"{job.grid.varies[x].name} × {job.grid.varies[y].name}{worst if others else ''}"
-            charts.append((caption.replace(" dimensionless", " c̄"), to_svg(level_map(g, job.grid, (x, y), grading, title))))
+            svg = to_svg(level_map(g, job.grid, (x, y), grading, title))
+            charts.append((caption.replace(" dimensionless", " c̄"), svg))
         out.append(MapGroup(ids, titles, charts))
     return out
 
