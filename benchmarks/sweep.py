@@ -56,7 +56,7 @@ def loop(job: SweepJob, index: np.ndarray) -> np.ndarray:
         sys_lat = control.ss(lat.A[k], lat.B[k][:, :1], np.eye(4), np.zeros((4, 1)))
         control.damp(sys_lat, doprint=False)
         r = control.step_response(sys_lat, T=t)
-        out[k] = r.outputs[3][-1]
+        out[k] = np.asarray(r.outputs).reshape(4, -1)[3, -1]
     return out
 
 
