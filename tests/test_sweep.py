@@ -25,11 +25,36 @@ from workbench.sweep_models import longitudinal as stacked_longitudinal
 from workbench.sweep_run import SweepJob, run_sweep, swept_records
 
 # (aircraft, condition): modal, roll performance (navion, cessna), engine out (cessna: propellers, 747: jets)
-CASES = [("navion", "nominal-ND"), ("cessna-310", "cruise"), ("cessna-310", "approach"), ("boeing-747-100", "FC2-ND")]
+CASES = [
+    ("navion", "nominal-ND"),
+    ("cessna-310", "cruise"),
+    ("cessna-310", "approach"),
+    ("boeing-747-100", "FC2-ND"),
+    ("boeing-747-100+", "FC2-ND"),  # with aileron travel and speeds (see _747_EXTRA)
+]
+
+
+# the 747 with an (assumed) aileron travel and speeds: Class III roll performance in speed ranges
+_747_EXTRA = {
+    "controls": {"controller": "wheel", "aileron": {"max": "20 deg"}, "rudder": {"max": "25 deg"}},
+    "speeds": {"Vmin": "115 kt", "Vmax": "250 kt", "Vo_min": "125 kt", "Vo_max": "240 kt", "VSR": "110 kt"},
+}
 
 
 def _raw(aid: str) -> dict:
-    return yaml.safe_load(embedded_path(aid).read_text())
+    raw = yaml.safe_load(embedded_path(aid.removesuffix("+")).read_text())
+    if aid.endswith("+"):
+        raw.update(_747_EXTRA)
+    return raw
+
+
+def _load(aid: str, tmp_path: Path):
+    if not aid.endswith("+"):
+        return load_aircraft(embedded_path(aid))
+    path = tmp_path / "ref" / f"{aid[:-1]}.yaml"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(yaml.safe_dump(_raw(aid), sort_keys=False))
+    return load_aircraft(path)
 
 
 def _condition(raw: dict, cid: str) -> dict:
@@ -40,7 +65,7 @@ def _consistent_file(tmp_path: Path, aid: str, cid: str, scale=(0.0, 0.0, 1.0)) 
     """A copy of the aircraft file whose condition ``cid`` is what the sweep makes of the
     original at speed + dV, altitude + dh, weight * k (ISA, trim CL, the stated trim rules),
     written as an ordinary condition for `workbench check`. Returns the file and the point."""
-    ac = load_aircraft(embedded_path(aid))
+    ac = _load(aid, tmp_path)
     fc = ac.condition(cid)
     raw = _raw(aid)
     c = _condition(raw, cid)
@@ -61,7 +86,7 @@ def _consistent_file(tmp_path: Path, aid: str, cid: str, scale=(0.0, 0.0, 1.0)) 
     c["inertia"] = {"axes": "body", "Ixx": body.Ixx * m, "Iyy": body.Iyy * m, "Izz": body.Izz * m, "Ixz": body.Ixz * m}
     c["aero"]["CL"] = CL
     c["aero"]["CD"] = aero["CD"] + dCL * aero["CD_alpha"] / aero["CL_alpha"]
-    path = tmp_path / f"{aid}.yaml"
+    path = tmp_path / f"{aid.removesuffix('+')}.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
     return path, {"speed": V, "altitude": h, "weight": W}
 
@@ -97,14 +122,17 @@ def test_point_equals_check(tmp_path, capsys, aid, cid):
             assert (w["status"], w["level"], w["margin"]) == (f["status"], f["level"], f["margin"]), r["requirement"]
             assert (w["metric"], w["value"]["value"], w["value"]["unit"]) == (f["metric"], f["value"], f["unit"])
     assert evaluated >= 10
+    if aid.endswith("+"):  # the speed ranges and the Class III roll performance were graded
+        graded = {r["requirement"] for r in sweep["requirements"] if r["worst"] is not None}
+        assert {"MIL-F-8785C 3.3.4.2", "MIL-F-8785C 3.3.2.2"} <= graded
 
 
-def _per_point(aid: str, cid: str, path: Path, pt: dict) -> tuple[dict, dict]:
+def _per_point(aid: str, cid: str, path: Path, pt: dict, tmp_path: Path) -> tuple[dict, dict]:
     """(sweep findings at the point as arrays, check's findings of the file's condition)."""
     from workbench.analysis import analyse_condition
     from workbench.results import condition_results
 
-    ref = load_aircraft(embedded_path(aid))
+    ref = _load(aid, tmp_path)
     fc = sweep_condition(ref, cid)
     grid = make_grid([Vary(n, pt[n], pt[n], 1) for n in ("speed", "altitude", "weight")])
     cat = load_catalogue()
@@ -120,7 +148,7 @@ def test_off_condition_point_equals_written_condition(tmp_path, aid, cid):
     """Away from the condition (faster, higher, 10 % heavier) the sweep point is the
     condition the documented rules give, written out and checked one by one."""
     path, pt = _consistent_file(tmp_path, aid, cid, (20.0, 2000.0, 1.1))
-    findings, check = _per_point(aid, cid, path, pt)
+    findings, check = _per_point(aid, cid, path, pt, tmp_path)
     n_eval = 0
     for rid, ra in findings.items():
         f = check[rid]
