@@ -94,11 +94,12 @@ class _Ratio:
 
     def update(self, q_prev: np.ndarray, dq_prev: np.ndarray, dq: np.ndarray) -> None:
         """Sample j = i - 1 (value q_prev) with dq_prev = q[j] - q[j-1], dq = q[i] - q[j]."""
-        new_low = self.peak & ~self.low & (dq_prev < 0) & (dq >= 0)
-        self.q_low = np.where(new_low, q_prev, self.q_low)
+        falling, rising = dq_prev < 0, dq >= 0
+        new_low = self.peak & ~self.low & falling & rising
+        np.copyto(self.q_low, q_prev, where=new_low)
         self.low |= new_low
         new_peak = ~self.peak & (dq_prev > 0) & (dq <= 0)
-        self.q_peak = np.where(new_peak, q_prev, self.q_peak)
+        np.copyto(self.q_peak, q_prev, where=new_peak)
         self.peak |= new_peak
 
     def value(self) -> np.ndarray:
@@ -123,7 +124,7 @@ def roll_step_metrics(lat: StackedModel, amp: float, angles: list[float]) -> tup
     q_prev = np.zeros(g.shape[0])
     dq_prev = np.zeros(g.shape[0])
     for i in range(1, t.size):  # a loop over time samples; every point advances at once
-        x = x[0] * A3[0] + x[1] * A3[1] + x[2] * A3[2] + x[3] * A3[3] + g3
+        x = np.einsum("in,ijn->jn", x, A3) + g3
         a = np.abs(x[3])
         cross.update(i, a_prev, a, t)
         q = ca * x[1] - sa * x[2]
