@@ -79,12 +79,12 @@ def main() -> None:
     loop(job, sample)
     t_loop = (time.perf_counter() - t0) / sample.size
     per_point = t_sweep / n
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    peak = max(resource.getrusage(who).ru_maxrss for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)) / 1024
     print(f"sweep: {n:,} points in {t_sweep:.2f} s ({n / t_sweep:,.0f} points/s, {args.workers} worker(s)); "
           f"{len(job.records)} requirements, {graded:,} graded findings")
     print(f"python-control loop: {t_loop * 1e3:.2f} ms per point on {sample.size} points "
           f"({1 / t_loop:,.0f} points/s; {t_loop * n:.0f} s extrapolated to {n:,} points)")
-    print(f"ratio (loop / sweep, per point): {t_loop / per_point:.1f}x; peak memory {peak:,.0f} MB")
+    print(f"ratio (loop / sweep, per point): {t_loop / per_point:.1f}x; peak memory {peak:,.0f} MB (largest process)")
 
 
 if __name__ == "__main__":

@@ -311,3 +311,38 @@ def test_parse_vary_units():
     assert v.start == pytest.approx(168.78099, rel=1e-6) and v.n == 11
     assert parse_vary("altitude=0m:3000m:2").stop == pytest.approx(3000 / 0.3048)
     assert parse_vary("weight=20000N:30000N:2").start == pytest.approx(20000 / 4.4482216152605)
+
+
+def test_boundaries_and_report(tmp_path, capsys):
+    """JSON boundaries lie midway between the neighbours whose Level differs in the table;
+    the report has a Level map (with boundary lines and labelled axes) per changing requirement."""
+    import pandas as pd
+
+    args = ["sweep", "navion", "--condition", "nominal-ND", "--vary", "speed=90ft/s:300ft/s:60",
+            "--vary", "altitude=0ft:20000ft:4", "--json", str(tmp_path / "s.json"),
+            "--table", str(tmp_path / "s.parquet"), "--report", str(tmp_path / "rep"), "--quiet"]
+    rc, _o, err = _run(args, capsys)
+    assert rc == 0, err
+    doc = json.loads((tmp_path / "s.json").read_text())
+    df = pd.read_parquet(tmp_path / "s.parquet")
+    html = (tmp_path / "rep" / "navion-nominal-ND-sweep.html").read_text()
+    changing = 0
+    for r in doc["requirements"]:
+        if r["grading"] != "levels" or r["worst"] is None:
+            continue
+        lv = df[f"{r['requirement']}: level"].to_numpy(dtype=float, na_value=4.0).reshape(60, 4)
+        speed = df["speed [ft/s]"].to_numpy().reshape(60, 4)
+        want = sorted((round(0.5 * (speed[i, j] + speed[i + 1, j]), 3), lv[i, j], lv[i + 1, j])
+                      for i in range(59) for j in range(4) if lv[i, j] != lv[i + 1, j])
+        got = sorted((round(v, 3), b["from"] or 4, b["to"] or 4)
+                     for b in r["boundaries"] if b["along"] == "speed" for v in b["at"]["speed"]["value"])
+        assert got == want, r["requirement"]
+        if want:
+            changing += 1
+            assert f"<h3>{r['requirement']}" in html or f" · {r['requirement']}" in html, r["requirement"]
+    assert changing >= 2
+    assert html.count("<svg") >= changing and 'id="boundary' in html
+    assert "true airspeed (ft/s)" in html and "pressure altitude (ft)" in html
+    from html import escape
+
+    assert all(f'data-requirement="{escape(r["requirement"])}"' in html for r in doc["requirements"])
