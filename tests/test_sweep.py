@@ -287,6 +287,7 @@ def test_deterministic_across_runs_and_workers(tmp_path, capsys):
         (["--vary", "speed=100:200:3", "--vary", "speed=100:200:3"], "speed"),
         (["--vary", "cg=0.2:0.3:3"], "--cg-ref"),
         (["--vary", "speed=100kt:200kt:3", "--condition", "cruise"], "cruise"),
+        (["--vary", "speed=100:200:3", "--table", "/proc/no-such-folder/t.parquet"], "/proc/no-such-folder"),
     ],
 )
 def test_bad_specifications(tmp_path, capsys, extra, key):

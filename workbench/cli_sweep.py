@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from .cli import _catalogue, _catalogue_option, _console, _write_atomic, cli
+from .cli import _catalogue, _catalogue_option, _console, cli
 from .database import resolve_aircraft
 from .errors import WorkbenchError
 from .results import dumps
@@ -18,9 +18,20 @@ from .units import UnitParseError, to_internal
 __all__ = ["sweep_cmd"]
 
 
-def _out_file(path: str | None, option: str) -> None:
-    if path is not None and Path(path).is_dir():
+def _out_file(path: str | None, option: str, folder: bool = False) -> None:
+    """Refuse an output that cannot be written, before anything is computed."""
+    if path is None:
+        return
+    p = Path(path)
+    if folder and p.exists() and not p.is_dir():
+        raise WorkbenchError(f"{option} {path!r}: exists and is not a folder")
+    if not folder and p.is_dir():
         raise WorkbenchError(f"{option} {path!r}: is a folder, expected a file name")
+    base = p if folder else p.parent
+    while not base.exists() and base != base.parent:
+        base = base.parent
+    if not base.is_dir() or not os.access(base, os.W_OK | os.X_OK):
+        raise WorkbenchError(f"{option} {path!r}: cannot write in {str(base)!r}")
 
 
 def _cg_ref(text: str | None, varies) -> float | None:
@@ -61,7 +72,7 @@ def _summary(doc: dict) -> list[str]:
 @click.option("--cg-ref", help="Centre of gravity of the condition's data, fraction of cbar (with --vary cg).")
 @click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the sweep document here.")
 @click.option("--table", "table_out", type=click.Path(dir_okay=False), help="Write one row per point (Parquet).")
-@click.option("--report", "report_dir", type=click.Path(file_okay=False), help="Write the HTML envelope report here.")
+@click.option("--report", "report_dir", help="Write the HTML envelope report into this folder.")
 @click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True, help="Processes.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 @_catalogue_option
@@ -78,8 +89,7 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
     ref = _cg_ref(cg_ref, grid.varies)
     for path, option in ((json_out, "--json"), (table_out, "--table")):
         _out_file(path, option)
-    if report_dir is not None and Path(report_dir).exists() and not Path(report_dir).is_dir():
-        raise WorkbenchError(f"--report {report_dir!r}: exists and is not a folder")
+    _out_file(report_dir, "--report", folder=True)
     ac = resolve_aircraft(aircraft)
     fc = sweep_condition(ac, condition)
     catalogue = _catalogue(catalogue_dir)
@@ -101,8 +111,7 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
         from .sweep_report import render_sweep_report
 
         outputs.append((os.path.join(report_dir, f"{ac.id}-{fc.id}-sweep.html"), render_sweep_report(doc, res, job)))
-    for path, content in outputs:  # everything is rendered before anything is written
-        _write(path, content)
+    _write_all(outputs)  # everything is rendered before anything is written
     for line in _summary(doc):
         click.echo(line)
     click.echo(f"evaluated in {elapsed:.2f} s ({grid.size / max(elapsed, 1e-9):,.0f} points/s, {workers} worker(s))",
@@ -111,20 +120,33 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
         click.echo(f"wrote {path}")
 
 
-def _write(path: str, content: str | bytes) -> None:
-    if isinstance(content, str):
-        _write_atomic(path, content)
-        return
+def _write_all(outputs: list[tuple[str, str | bytes]]) -> None:
+    """Every output to a temporary file beside it, then all renamed: a failure leaves none."""
     import tempfile
 
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    staged: list[tuple[str, Path]] = []
+    direct = [(Path(path), c) for path, c in outputs if Path(path).exists() and not Path(path).is_file()]
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(content)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, p)
+        for path, content in outputs:
+            p = Path(path)
+            if p.exists() and not p.is_file():  # /dev/stdout, a fifo: written in place, last
+                continue
+            try:
+                p.parent.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+            except OSError as exc:
+                raise WorkbenchError(f"{path}: cannot write ({exc.strerror or exc})") from None
+            staged.append((tmp, p))
+            data = content.encode("utf-8") if isinstance(content, str) else content
+            with os.fdopen(fd, "wb") as f:
+                f.write(data)
+            os.chmod(tmp, 0o644)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        for tmp, _p in staged:
+            Path(tmp).unlink(missing_ok=True)
         raise
+    for tmp, p in staged:
+        os.replace(tmp, p)
+    for p, content in direct:
+        with p.open("wb") as f:
+            f.write(content.encode("utf-8") if isinstance(content, str) else content)

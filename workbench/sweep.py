@@ -54,7 +54,7 @@ __all__ = ["Vary", "SweepError", "parse_vary", "Grid", "make_grid", "Points", "p
 
 #: the quantities a sweep may vary, with their internal (and default) unit
 VARY_UNITS = {"speed": "ft/s", "altitude": "ft", "weight": "lbf", "cg": "dimensionless"}
-MAX_POINTS = 5_000_000
+MAX_POINTS = 500_000  # about 2.3 kB of results per point are kept for the document and the table
 
 
 class SweepError(WorkbenchError):
