@@ -20,6 +20,7 @@ from .aircraft import FlightCondition
 from .batch import BatchModes, batch_modes
 from .sweep_models import StackedModel
 from .sweep_roll import roll_step_metrics
+from .transfer import _REL
 from .units import G0
 
 __all__ = ["MetricArray", "modal_metrics", "roll_metrics", "SWEPT_MODAL", "SWEPT_ROLL", "ROLL_ANGLES"]
@@ -71,6 +72,50 @@ def _speed_divergence(b: BatchModes) -> np.ndarray:
         return np.where(worst > 0, math.log(2) / np.where(worst > 0, worst, 1.0), np.inf)
 
 
+def _charpoly(A: np.ndarray) -> np.ndarray:
+    """Characteristic polynomials [N, n+1] of a stack (np.poly's construction: from the
+    eigenvalues, real part kept)."""
+    lam = np.linalg.eigvals(A)
+    c = np.zeros((A.shape[0], A.shape[1] + 1), dtype=complex)
+    c[:, 0] = 1.0
+    for k in range(A.shape[1]):
+        c[:, 1 : k + 2] = c[:, 1 : k + 2] - lam[:, k : k + 1] * c[:, : k + 1]
+    return c.real
+
+
+def _fastest_real_zero(num: np.ndarray) -> np.ndarray:
+    """-z of the fastest stable real root of each numerator row (NaN if none), the
+    coefficients trimmed as transfer._trim does."""
+    big = np.abs(num).max(axis=1, keepdims=True)
+    keep = np.abs(num) > _REL * big
+    lead = np.where(keep.any(axis=1), np.argmax(keep, axis=1), num.shape[1] - 1)
+    out = np.full(num.shape[0], np.nan)
+    for start in np.unique(lead):
+        rows = np.nonzero(lead == start)[0]
+        p = num[rows, start:]
+        deg = p.shape[1] - 1
+        if deg < 1:
+            continue
+        comp = np.zeros((rows.size, deg, deg))
+        comp[:, 0, :] = -p[:, 1:] / p[:, :1]
+        comp[:, np.arange(1, deg), np.arange(deg - 1)] = 1.0
+        z = np.linalg.eigvals(comp)
+        real = (np.abs(z.imag) <= 1e-9 * np.maximum(1.0, np.abs(z))) & (z.real < 0)
+        fast = np.where(real, -z.real, -np.inf).max(axis=1)
+        out[rows] = np.where(np.isfinite(fast), fast, np.nan)
+    return out
+
+
+def _wsp_ttheta2(lon: StackedModel, b: BatchModes) -> np.ndarray:
+    """omega_sp T_theta2: theta/delta_e numerator poly(A - B C) - poly(A), C = theta (ss2tf)."""
+    A, B = lon.A, lon.B[:, :, 0]
+    BC = np.zeros_like(A)
+    BC[:, :, 3] = B
+    inv_t2 = _fastest_real_zero(_charpoly(A - BC) - _charpoly(A))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return _osc(b, "short_period", b.wn["short_period"] / inv_t2)
+
+
 def _lon_metrics(lon: StackedModel, b: BatchModes) -> dict[str, MetricArray]:
     sp_wn, na = b.wn["short_period"], _n_alpha(lon)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -84,6 +129,9 @@ def _lon_metrics(lon: StackedModel, b: BatchModes) -> dict[str, MetricArray]:
         "phugoid.zeta": _m(b.zeta["phugoid"], "dimensionless", "no phugoid with a damping ratio"),
         "phugoid.time_to_double": _m(_t2(b.sigma["phugoid"]), "s", "no phugoid mode"),
         "speed_divergence.time_to_double": _m(_speed_divergence(b), "s", ""),
+        "sp_numerator.wsp_ttheta2": _m(
+            _wsp_ttheta2(lon, b), "dimensionless", "no oscillatory short period, or theta/delta_e has no stable real zero"
+        ),
     }
 
 
@@ -123,7 +171,7 @@ def _lat_metrics(b: BatchModes) -> dict[str, MetricArray]:
 
 SWEPT_MODAL = (
     "short_period.wn short_period.zeta n_alpha cap phugoid.wn phugoid.zeta phugoid.time_to_double "
-    "speed_divergence.time_to_double dutch_roll.wn dutch_roll.zeta dutch_roll.zeta_wn dutch_roll.phi_beta "
+    "speed_divergence.time_to_double sp_numerator.wsp_ttheta2 dutch_roll.wn dutch_roll.zeta dutch_roll.zeta_wn dutch_roll.phi_beta "
     "dutch_roll.cycles_to_tenth roll.tau spiral.time_to_double roll_spiral.zeta_wn"
 ).split()
 
