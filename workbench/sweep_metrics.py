@@ -130,7 +130,7 @@ def _lon_metrics(lon: StackedModel, b: BatchModes) -> dict[str, MetricArray]:
         "phugoid.time_to_double": _m(_t2(b.sigma["phugoid"]), "s", "no phugoid mode"),
         "speed_divergence.time_to_double": _m(_speed_divergence(b), "s", ""),
         "sp_numerator.wsp_ttheta2": _m(
-            _wsp_ttheta2(lon, b), "dimensionless", "no oscillatory short period, or theta/delta_e has no stable real zero"
+            _wsp_ttheta2(lon, b), "dimensionless", "no oscillatory short period, or no stable real theta/delta_e zero"
         ),
     }
 
@@ -171,8 +171,9 @@ def _lat_metrics(b: BatchModes) -> dict[str, MetricArray]:
 
 SWEPT_MODAL = (
     "short_period.wn short_period.zeta n_alpha cap phugoid.wn phugoid.zeta phugoid.time_to_double "
-    "speed_divergence.time_to_double sp_numerator.wsp_ttheta2 dutch_roll.wn dutch_roll.zeta dutch_roll.zeta_wn dutch_roll.phi_beta "
-    "dutch_roll.cycles_to_tenth roll.tau spiral.time_to_double roll_spiral.zeta_wn"
+    "speed_divergence.time_to_double sp_numerator.wsp_ttheta2 "
+    "dutch_roll.wn dutch_roll.zeta dutch_roll.zeta_wn dutch_roll.phi_beta dutch_roll.cycles_to_tenth "
+    "roll.tau spiral.time_to_double roll_spiral.zeta_wn"
 ).split()
 
 
