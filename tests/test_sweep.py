@@ -347,3 +347,26 @@ def test_boundaries_and_report(tmp_path, capsys):
     from html import escape
 
     assert all(f'data-requirement="{escape(r["requirement"])}"' in html for r in doc["requirements"])
+
+
+def _chromium() -> str | None:
+    import shutil
+
+    return next((p for p in map(shutil.which, ("chromium", "chromium-browser", "google-chrome")) if p), None)
+
+
+@pytest.mark.skipif(_chromium() is None, reason="Chromium is not installed (.ci/run installs it)")
+def test_report_loads_in_chromium(tmp_path, capsys):
+    """The sweep report loads in headless Chromium without console messages, maps included."""
+    import os
+    import subprocess
+
+    rc, _o, err = _run(["sweep", "navion", "--condition", "nominal-ND", "--vary", "speed=90ft/s:300ft/s:30",
+                        "--vary", "weight=2200lbf:3000lbf:5", "--report", str(tmp_path / "rep"), "--quiet"], capsys)
+    assert rc == 0, err
+    page = (tmp_path / "rep" / "navion-nominal-ND-sweep.html").as_uri()
+    cmd = [_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+           "--enable-logging=stderr", "--v=0", "--dump-dom", page]
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=120, env={**os.environ, "HOME": str(tmp_path)})
+    assert [ln for ln in run.stderr.splitlines() if ":CONSOLE" in ln] == []
+    assert run.stdout.count("<svg") >= 2 and "Level maps" in run.stdout
