@@ -11,7 +11,8 @@ with the best complete one; the two paths therefore always agree (tested).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import dataclasses
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -59,6 +60,11 @@ class BatchModes:
     zeta: dict[str, np.ndarray]
     sigma: dict[str, np.ndarray]
     fallback: np.ndarray  # bool[N]: identified one by one
+    # per mode: 0 absent, 1 oscillatory, 2 real_pair, 3 real (the forms of modes.Mode)
+    form: dict[str, np.ndarray] = field(default_factory=dict)
+    # per oscillatory mode: right eigenvector of its upper root, complex [N, n] (NaN elsewhere)
+    vector: dict[str, np.ndarray] = field(default_factory=dict)
+    eigenvalues: np.ndarray | None = None  # complex [N, n], sorted by decreasing imaginary part
 
     def present(self, mode: str) -> np.ndarray:
         return ~np.isnan(self.sigma[mode])
@@ -66,11 +72,16 @@ class BatchModes:
 
 def batch_participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues lam[N, n] and participation P[N, state, mode] of a stack of matrices."""
+    lam, _V, P = _eig_participation(A)
+    return lam, P
+
+
+def _eig_participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lam, V = np.linalg.eig(A)
     W = np.linalg.inv(V)
     P = np.abs(V * np.swapaxes(W, 1, 2))
     P /= P.sum(axis=1, keepdims=True)
-    return lam, P
+    return lam, V, P
 
 
 def _slot_score(name: str, slot: tuple, P: np.ndarray, states: tuple[str, ...]) -> np.ndarray:
@@ -79,13 +90,19 @@ def _slot_score(name: str, slot: tuple, P: np.ndarray, states: tuple[str, ...]) 
     return np.asarray(_SCORERS[name]({s: part[:, i] for i, s in enumerate(states)}), dtype=float)
 
 
-def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.ndarray) -> None:
+_FORM = {"pair": 1, "two": 2, "one": 3}
+_FORM_NAMES = {"oscillatory": 1, "real_pair": 2, "real": 3}
+
+
+def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.ndarray, V: np.ndarray) -> None:
     kind, cols = slot[0], slot[1:]
+    out.form[name][rows] = _FORM[kind]
     if kind == "pair":
         r = lam[rows, cols[0]]
         out.wn[name][rows] = np.abs(r)
         out.zeta[name][rows] = -r.real / np.abs(r)
         out.sigma[name][rows] = r.real
+        out.vector[name][rows] = V[rows, :, cols[0]]
     elif kind == "one":
         out.sigma[name][rows] = lam[rows, cols[0]].real
     else:
@@ -96,6 +113,37 @@ def _fill(out: BatchModes, name: str, slot: tuple, lam: np.ndarray, rows: np.nda
         out.wn[name][rows] = wn
         out.zeta[name][rows] = np.where(stable, -(a + b) / (2 * wn), np.nan)
         out.sigma[name][rows] = np.maximum(a, b)
+
+
+_TIE = 1e-9
+
+
+def _choose(options: list, Pr: np.ndarray, states: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, list]:
+    """The assignment ``identify`` picks, per row: (option index, sure, admissible slots).
+
+    Scores are non-negative, so the best assignment ``identify`` enumerates (every mode
+    set with admissible participation; modes that fit no root left out) is, for each
+    option, its admissible slots; the third oscillatory mode cannot be left out (its pair
+    would be unexplained). A row is sure when one option scores best by more than a
+    rounding margin, or when the options tied for best keep the same slots."""
+    combined, signature, admissible = [], [], []
+    bits = {slot: 1 << i for i, slot in enumerate(sorted({(nm, sl) for opt in options for nm, sl in opt}))}
+    for opt in options:
+        scores = [(_slot_score(name, slot, Pr, states), _WEIGHT[slot[0]]) for name, slot in opt]
+        adm = [s >= ADMISSIBLE for s, _w in scores]
+        kept = sum(np.where(a, s * w, 0.0) for (s, w), a in zip(scores, adm)) / 4
+        if opt[0][0] == "third_oscillatory":
+            kept = np.where(adm[0], kept, -np.inf)
+        combined.append(kept)
+        signature.append(sum(np.where(a, bits[(nm, slot)], 0) for (nm, slot), a in zip(opt, adm)))
+        admissible.append(adm)
+    c, sig = np.array(combined), np.array(signature)
+    best = np.argmax(c, axis=0)
+    top = c[best, np.arange(c.shape[1])]
+    near = c >= top - _TIE
+    same = np.all(~near | (sig == sig[best, np.arange(c.shape[1])]), axis=0)
+    nothing = ~(top > 0)  # no admissible mode at all: identify reports only other modes
+    return best, same | nothing, admissible
 
 
 def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -> BatchModes:
@@ -109,11 +157,15 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
         {m: np.full(N, np.nan) for m in names},
         {m: np.full(N, np.nan) for m in names},
         np.ones(N, dtype=bool),
+        {m: np.zeros(N, dtype=np.int8) for m in names},
+        {m: np.full((N, n), np.nan, dtype=complex) for m in names},
     )
-    lam, P = batch_participation(A)
+    lam, V, P = _eig_participation(A)
     order = np.argsort(-lam.imag, axis=1, kind="stable")
     lam = np.take_along_axis(lam, order, axis=1)
     P = np.take_along_axis(P, order[:, None, :], axis=2)
+    V = np.take_along_axis(V, order[:, None, :], axis=2)
+    out = dataclasses.replace(out, eigenvalues=lam)
     scale = np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
     n_upper = (lam.imag > 1e-9 * scale).sum(axis=1)
     n_real = (np.abs(lam.imag) <= 1e-9 * scale).sum(axis=1)
@@ -123,29 +175,11 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
         rows = np.nonzero((n_upper == pairs) & (n_real == 4 - 2 * pairs))[0]
         if rows.size == 0:
             continue
-        Pr = P[rows]
-        full, partial = [], []
-        for opt in options:
-            scores = [(_slot_score(name, slot, Pr, states), _WEIGHT[slot[0]]) for name, slot in opt]
-            ok = np.all([s >= ADMISSIBLE for s, _w in scores], axis=0)
-            total = sum(s * w for s, w in scores) / 4
-            kept = sum(np.where(s >= ADMISSIBLE, s * w, 0.0) for s, w in scores) / 4
-            full.append(np.where(ok, total, -np.inf))
-            # a variant leaving the inadmissible modes out (identify considers it); the
-            # third oscillatory mode itself cannot be left out (its pair would be unexplained)
-            if opt[0][0] == "third_oscillatory":
-                partial.append(np.where(~ok & (scores[0][0] >= ADMISSIBLE), kept, -np.inf))
-            else:
-                partial.append(np.where(~ok, kept, -np.inf))
-        full_a, partial_a = np.array(full), np.array(partial)
-        best = np.argmax(full_a, axis=0)
-        best_full = full_a[best, np.arange(rows.size)]
-        # any assignment of a single mode explains at most 2 of 4 roots (score <= 0.5)
-        sure = (best_full > 0.5) & (best_full > partial_a.max(axis=0))
+        best, sure, admissible = _choose(options, P[rows], states)
         for j, opt in enumerate(options):
-            sel = rows[sure & (best == j)]
-            for name, slot in opt:
-                _fill(out, name, slot, lam, sel)
+            sel = sure & (best == j)
+            for (name, slot), adm in zip(opt, admissible[j]):
+                _fill(out, name, slot, lam, rows[sel & adm], V)
         out.fallback[rows[sure]] = False
     for k in np.nonzero(out.fallback)[0]:
         tpl = template
@@ -165,4 +199,7 @@ def batch_modes(A: np.ndarray, axis: str, template: LinearModel | None = None) -
                 out.wn[name][k] = m.wn if m.wn is not None else np.nan
                 out.zeta[name][k] = m.zeta if m.zeta is not None else np.nan
                 out.sigma[name][k] = m.sigma
+                out.form[name][k] = _FORM_NAMES[m.form]
+                if m.eigenvector is not None and m.form == "oscillatory":
+                    out.vector[name][k] = np.asarray(m.eigenvector)[:n]
     return out
