@@ -33,6 +33,7 @@ from pydantic import (
 from . import atmosphere
 from .blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from .errors import InputError
+from .sas import Loop
 from .state_space import StateSpace
 from .units import G0, UnitParseError, to_internal
 
@@ -320,6 +321,7 @@ class ConditionModel(_Strict):
     engine_out: EngineOut | None = None
     speeds: Speeds | None = None
     limits: Limits | None = None
+    sas: list[Loop] | None = None
 
     @field_validator("id")
     @classmethod
@@ -385,6 +387,7 @@ class AircraftModel(_Strict):
     engine_out: EngineOut | None = None
     speeds: Speeds | None = None
     limits: Limits | None = None
+    sas: list[Loop] | None = None
     conditions: list[ConditionModel] = Field(min_length=1)
 
     @field_validator("class_")
@@ -417,6 +420,10 @@ class AircraftModel(_Strict):
             ids = [e.id for e in block or []]
             if len(ids) != len(set(ids)):
                 raise ValueError("duplicate engine id")
+        for loops in (self.sas, *(c.sas for c in self.conditions)):
+            names = [lp.name for lp in loops or []]
+            if len(names) != len(set(names)):
+                raise ValueError("duplicate sas loop name")
         return self
 
 
@@ -474,6 +481,7 @@ class FlightCondition:
     engine_out: EngineOut | None = None
     speeds: Speeds | None = None
     limits: Limits | None = None
+    sas: tuple[Loop, ...] | None = None  # feedback loops closed around the airframe (sas.py)
     estimated: tuple[str, ...] = ()  # keys whose values carry `estimated:` provenance
     warnings: tuple[str, ...] = ()
 
@@ -710,6 +718,7 @@ def _resolve_condition(c: ConditionModel, estimated_paths: list[str], path: str)
         engine_out=c.engine_out,
         speeds=c.speeds,
         limits=c.limits,
+        sas=tuple(c.sas) if c.sas else None,
         estimated=tuple(sorted(estimated_paths)),
         warnings=tuple(notes),
     )
@@ -768,7 +777,7 @@ def parse_aircraft(text: str, path: str = "<string>", stem: str | None = None) -
         model = AircraftModel.model_validate(data)
         _post_validate(model)
         # blocks at aircraft level apply to every condition; a condition's own keys win
-        blocks = [b for b in ("controls", "engines", "engine_out", "speeds", "limits") if b in data]
+        blocks = [b for b in ("controls", "engines", "engine_out", "speeds", "limits", "sas") if b in data]
         if blocks:
             data = dict(data)
             data["conditions"] = [

@@ -1,8 +1,10 @@
 """One flight condition, analysed: its linear models and identified modes.
 
 This is the computation stage of the pipeline (aircraft -> models -> modes); it holds
-no formatting. An axis without data is kept as a reason, so that every later stage can
-say *why* something was not evaluated.
+no formatting. A condition with a ``sas`` block is analysed twice: the bare airframe
+(``bare_models``, ``bare_modes``) and the augmented one (``models``, ``modes``: the loops
+closed, see sas.py), which every later stage grades. An axis without data is kept as a
+reason, so that every later stage can say *why* something was not evaluated.
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ import numpy as np
 from .aircraft import Aircraft, FlightCondition
 from .errors import InputError
 from .linear_model import LinearModel, ModelError, lateral, longitudinal
-from .modes import ModeSet, identify
+from .modes import ModeSet, identify, identify_closed_loop
+from .sas import Augmented, close
 
 __all__ = ["ConditionAnalysis", "analyse", "analyse_condition"]
 
@@ -28,6 +31,19 @@ class ConditionAnalysis:
     models: dict[str, LinearModel]
     modes: dict[str, ModeSet]
     not_evaluated: dict[str, str] = field(default_factory=dict)
+    bare_models: dict[str, LinearModel] = field(default_factory=dict)  # only with loops
+    bare_modes: dict[str, ModeSet] = field(default_factory=dict)
+    augmented: dict[str, Augmented] = field(default_factory=dict)
+
+    @property
+    def is_augmented(self) -> bool:
+        return bool(self.augmented)
+
+    def bare(self) -> ConditionAnalysis:
+        """The same condition without its loops."""
+        if not self.augmented:
+            return self
+        return ConditionAnalysis(self.aircraft, self.condition, self.bare_models, self.bare_modes, self.not_evaluated)
 
     @property
     def assumptions(self) -> tuple[str, ...]:
@@ -44,9 +60,42 @@ class ConditionAnalysis:
         return None
 
 
-def analyse_condition(ac: Aircraft, fc: FlightCondition) -> ConditionAnalysis:
+def _identify(ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel) -> ModeSet:
+    try:
+        return identify(model)
+    except np.linalg.LinAlgError:
+        raise InputError(
+            f"the {axis} model has no eigen-decomposition (check the derivatives)", file=ac.path, condition=fc.id
+        ) from None
+
+
+def _close_loops(
+    ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel, gains: dict[str, float]
+) -> Augmented:
+    loops = [lp for lp in fc.sas or () if lp.axis == axis]
+    loops = [lp.model_copy(update={"gain": gains[lp.name]}) if lp.name in gains else lp for lp in loops]
+    try:
+        with np.errstate(all="ignore"):
+            return close(model, loops)
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        raise InputError(
+            f"the {axis} loops cannot be closed: {exc}", file=ac.path, condition=fc.id, key="sas"
+        ) from None
+
+
+def _check_loop_axes(ac: Aircraft, fc: FlightCondition, models: dict[str, LinearModel]) -> None:
+    for lp in fc.sas or ():
+        if lp.axis not in models:
+            raise InputError(
+                f"loop {lp.name!r} needs the {lp.axis} model, which the condition does not give",
+                file=ac.path,
+                condition=fc.id,
+                key="sas",
+            )
+
+
+def _bare_models(ac: Aircraft, fc: FlightCondition) -> tuple[dict[str, LinearModel], dict[str, str]]:
     models: dict[str, LinearModel] = {}
-    modes: dict[str, ModeSet] = {}
     missing: dict[str, str] = {}
     for axis, build in (("longitudinal", longitudinal), ("lateral", lateral)):
         try:
@@ -62,13 +111,30 @@ def analyse_condition(ac: Aircraft, fc: FlightCondition) -> ConditionAnalysis:
                 f"the {axis} model has non-finite coefficients (check the derivatives)", file=ac.path, condition=fc.id
             )
         models[axis] = model
-        try:
-            modes[axis] = identify(model)
-        except np.linalg.LinAlgError:
-            raise InputError(
-                f"the {axis} model has no eigen-decomposition (check the derivatives)", file=ac.path, condition=fc.id
-            ) from None
-    return ConditionAnalysis(ac, fc, models, modes, missing)
+    return models, missing
+
+
+def analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None = None) -> ConditionAnalysis:
+    """Models and modes of one condition; with ``sas`` loops, the augmented ones (``gains``
+    overrides loop gains by loop name, for gain studies)."""
+    bare, missing = _bare_models(ac, fc)
+    bare_modes = {axis: _identify(ac, fc, axis, m) for axis, m in bare.items()}
+    if not fc.sas:
+        return ConditionAnalysis(ac, fc, bare, bare_modes, missing)
+    _check_loop_axes(ac, fc, bare)
+    augmented = {
+        axis: _close_loops(ac, fc, axis, m, gains or {})
+        for axis, m in bare.items()
+        if any(lp.axis == axis for lp in fc.sas)
+    }
+    models = {axis: augmented[axis].model if axis in augmented else m for axis, m in bare.items()}
+    modes = {
+        axis: identify_closed_loop(m, bare_modes[axis], augmented[axis].eigenvalues_scaled)
+        if axis in augmented
+        else bare_modes[axis]
+        for axis, m in models.items()
+    }
+    return ConditionAnalysis(ac, fc, models, modes, missing, bare, bare_modes, augmented)
 
 
 def analyse(ac: Aircraft) -> list[ConditionAnalysis]:

@@ -32,6 +32,7 @@ __all__ = [
     "limit_curve",
     "matching_case",
     "STATUSES",
+    "record_metrics",
 ]
 
 STATUSES = ("pass", "fail", "not-evaluated", "not-applicable")
@@ -189,6 +190,14 @@ def _needed(case: Case, rec: Record) -> set[str]:
             lets.discard(name)
             out |= formula_names(rec.let[name])
     return out
+
+
+def record_metrics(rec: Record) -> frozenset[str]:
+    """Every metric a record may read (its own and its cases' limits and formulas)."""
+    out = set(rec.metrics)
+    for case in rec.all_cases():
+        out |= _needed(case, rec)
+    return frozenset(out)
 
 
 def _evaluator(names: dict[str, Any], rec: Record) -> EvalWithCompoundTypes:

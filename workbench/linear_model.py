@@ -82,6 +82,9 @@ class LinearModel:
     # the other axis's canonical states, present in a coupled (state-space) model: their
     # roots belong to the other axis and mode identification leaves them to it
     foreign_states: tuple[str, ...] = ()
+    # states of closed feedback loops (filters, actuators: sas.py); mode identification
+    # gives the airframe as many roots as it has canonical states and the rest to these
+    loop_states: tuple[str, ...] = ()
 
     @property
     def theta0(self) -> float:

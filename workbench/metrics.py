@@ -314,9 +314,12 @@ def metric_unit(name: str) -> str:
     return DECLARED[name]
 
 
-def compute_metrics(ca: ConditionAnalysis, cache: dict | None = None) -> dict[str, Metric]:
-    """Every declared metric of one condition. ``cache`` (optional) receives the shared
-    intermediate results (the roll response under "roll", the engine-out trims under "eo")."""
+def compute_metrics(
+    ca: ConditionAnalysis, cache: dict | None = None, only: frozenset[str] | None = None
+) -> dict[str, Metric]:
+    """Every declared metric of one condition (or those named in ``only``). ``cache``
+    (optional) receives the shared intermediate results (the roll response under "roll",
+    the engine-out trims under "eo")."""
     out: dict[str, Metric] = {}
     cache = {} if cache is None else cache
 
@@ -325,6 +328,8 @@ def compute_metrics(ca: ConditionAnalysis, cache: dict | None = None) -> dict[st
 
     registry = [(name, modal(fn), unit) for name, (fn, unit) in METRICS.items()]
     registry += [(name, fn, unit) for name, (fn, unit) in PERFORMANCE.items()]
+    if only is not None:
+        registry = [r for r in registry if r[0] in only]
     for name, fn, unit in registry:
         try:
             with np.errstate(all="ignore"):
@@ -346,6 +351,6 @@ def compute_metrics(ca: ConditionAnalysis, cache: dict | None = None) -> dict[st
         else:
             out[name] = Metric(float(value), unit)
     for name, (unit, needs) in PENDING.items():
-        if name not in out:
+        if name not in out and (only is None or name in only):
             out[name] = Metric(None, unit, f"needs {needs}")
     return out

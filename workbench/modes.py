@@ -252,6 +252,29 @@ def _own_units(units: list[_Unit], P: np.ndarray, own: list[int], foreign: list[
     return out
 
 
+def _split_loop_roots(
+    units: list[_Unit], P: np.ndarray, canon_rows: list[int], loop_rows: list[int]
+) -> tuple[list[_Unit], list[_Unit], np.ndarray]:
+    """Closed loops add roots (washout, actuator, sensor, filter) that mix with the airframe's:
+    the airframe keeps as many roots as it has canonical states, those living most in them,
+    and the participation used to name them is renormalised over the airframe states."""
+    def share(u: _Unit) -> float:
+        return float(np.mean([P[canon_rows, i].sum() for i in u.idx]))
+
+    airframe: list[_Unit] = []
+    count = 0
+    for u in sorted(units, key=lambda u: -share(u)):
+        if count + len(u.idx) <= len(canon_rows):
+            airframe.append(u)
+            count += len(u.idx)
+    extra = [u for u in units if u not in airframe]
+    airframe = [u for u in units if u in airframe]  # keep the deterministic unit order
+    Pc = P.copy()
+    Pc[loop_rows] = 0.0
+    Pc = Pc / np.maximum(Pc.sum(axis=0, keepdims=True), 1e-300)
+    return airframe, extra, Pc
+
+
 def _unit_participation(P: np.ndarray, idx: tuple[int, ...], names: tuple[str, ...]) -> dict[str, float]:
     return {s: float(np.mean([P[r, i] for i in idx])) for r, s in enumerate(names)}
 
@@ -306,9 +329,12 @@ def identify(model: LinearModel) -> ModeSet:
     canon_rows = [names.index(s) for s in canonical]
     if model.foreign_states:
         units = _own_units(units, P, canon_rows, [names.index(s) for s in model.foreign_states], model.axis)
-    # roots living mostly in non-canonical states (actuators, washouts, engine...) are not airframe modes
-    airframe = [u for u in units if float(np.mean([P[canon_rows, i].sum() for i in u.idx])) >= 0.5]
-    extra = [u for u in units if u not in airframe]
+    if model.loop_states:
+        airframe, extra, P = _split_loop_roots(units, P, canon_rows, [names.index(s) for s in model.loop_states])
+    else:
+        # roots living mostly in non-canonical states (actuators, washouts, engine...) are not airframe modes
+        airframe = [u for u in units if float(np.mean([P[canon_rows, i].sum() for i in u.idx])) >= 0.5]
+        extra = [u for u in units if u not in airframe]
 
     scored = []
     n_roots = sum(len(u.idx) for u in airframe) or 1
@@ -437,3 +463,128 @@ def modes_from_polynomial(den: list[float], axis: str = "longitudinal") -> ModeS
             modes[f"other_{n}"] = mode_from_roots(f"other_{n}", [r])
         note += "; the roots do not have the classical pattern"
     return ModeSet(axis, modes, (note,))
+
+
+# ------------------------------------------------------------- closed loops
+
+
+def _match(prev: np.ndarray, new: np.ndarray) -> tuple[np.ndarray, float]:
+    """Order ``new`` like ``prev`` (least total displacement); the largest displacement."""
+    from scipy.optimize import linear_sum_assignment
+
+    cost = np.abs(prev[:, None] - new[None, :])
+    rows, cols = linear_sum_assignment(cost)
+    out = np.empty_like(new)
+    out[rows] = new[cols]
+    return out, float(cost[rows, cols].max()) if len(rows) else 0.0
+
+
+def _spacing(lam: np.ndarray) -> float:
+    if lam.size < 2:
+        return 1.0
+    d = np.abs(lam[:, None] - lam[None, :]) + np.eye(lam.size) * 1e300
+    return float(d.min())
+
+
+def _follow(eigs_at: Any, start: np.ndarray, steps: int = 60, max_evals: int = 4000) -> np.ndarray:
+    """The roots at s = 1 in the order of ``start`` (s = 0), followed along the path; a step
+    is halved while any root moves more than a quarter of the roots' least spacing."""
+    lam, s_prev, s, evals = start, 0.0, 1.0 / steps, 0
+    while s_prev < 1.0:
+        new, jump = _match(lam, eigs_at(s))
+        evals += 1
+        tight = 0.25 * max(_spacing(lam), 1e-9 * max(1.0, float(np.max(np.abs(lam)))))
+        if jump > tight and s - s_prev > 1e-6 and evals < max_evals:
+            s = 0.5 * (s + s_prev)
+            continue
+        lam, s_prev = new, s
+        s = min(1.0, s_prev + 1.0 / steps)
+    return lam
+
+
+def identify_closed_loop(model: LinearModel, bare: ModeSet, eigs_at: Any) -> ModeSet:
+    """Name the roots of an augmented model by following them from the bare airframe.
+
+    ``eigs_at(s)`` gives the closed-loop roots with every loop gain scaled by s: at s = 0 they
+    are the bare airframe's roots (named by :func:`identify`) and the loop elements' roots;
+    each root keeps its name as the gains grow to their values. Two roots of one name form
+    that mode (a complex pair, or a real pair); a loop root paired with an airframe root gives
+    the pair the airframe's name; roll and spiral roots that pair are a ``roll_spiral``.
+    """
+    start = eigs_at(0.0)
+    labels = _start_labels(bare, start)
+    end = _follow(eigs_at, start)
+    lam, V, P = participation(model.A)
+    order, _ = _match(end, lam)  # the final roots as eigenvalues of the model itself
+    names = model.states
+    groups = _group(order, labels, lam)
+    modes: dict[str, Mode] = {}
+    n_other = 0
+    for name, idx in groups:
+        if name is None:
+            n_other += 1
+            kind = "oscillatory" if len(idx) == 2 else "real"
+            name = f"other_{kind}_{n_other}"
+        modes[name] = _make_mode(name, tuple(idx), lam, V, P, names)
+    notes = ["modes named by following each root from the bare airframe as the loop gains grow"]
+    if "roll_spiral" in modes:
+        notes.append("roll and spiral roots have coalesced into a coupled roll-spiral oscillation")
+    for n in ("short_period", "phugoid", "dutch_roll"):
+        if n in modes and modes[n].form == "real_pair":
+            notes.append(f"the {n.replace('_', ' ')} is split into two real roots")
+    return ModeSet(model.axis, modes, tuple(notes), bare.score)
+
+
+def _start_labels(bare: ModeSet, start: np.ndarray) -> list[str | None]:
+    """Bare-mode names of the s = 0 roots (None: a loop element's root)."""
+    named = [(e, name) for name, m in bare.modes.items() if not name.startswith("other_") for e in _roots_of(m)]
+    labels: list[str | None] = [None] * start.size
+    if not named:
+        return labels
+    ref = np.array([e for e, _n in named])
+    from scipy.optimize import linear_sum_assignment
+
+    cost = np.abs(ref[:, None] - start[None, :])
+    rows, cols = linear_sum_assignment(cost)
+    for r, c in zip(rows, cols):
+        labels[c] = named[r][1]
+    return labels
+
+
+def _roots_of(m: Mode) -> list[complex]:
+    if m.form == "oscillatory":
+        return [m.eigenvalues[0], m.eigenvalues[1]]
+    return list(m.eigenvalues)
+
+
+def _group(order: np.ndarray, labels: list[str | None], lam: np.ndarray) -> list[tuple[str | None, list[int]]]:
+    """(name, eigenvalue indices) of each closed-loop mode, deterministic order."""
+    idx_of = {k: int(np.argmin(np.abs(lam - order[k]))) for k in range(order.size)}
+    units = _units(lam)
+    label_of = {idx_of[k]: labels[k] for k in range(order.size)}
+    by_name: dict[str | None, list[list[int]]] = {}
+    for u in units:
+        names = {label_of.get(i) for i in u.idx}
+        if u.kind == "pair":
+            airframe = {n for n in names if n is not None}
+            if airframe == {"roll", "spiral"}:
+                name: str | None = "roll_spiral"
+            elif len(airframe) == 1 and "pair" in _SHAPES.get(next(iter(airframe)), ("pair",)):
+                name = airframe.pop()
+            else:
+                name = None
+        else:
+            name = label_of.get(u.idx[0])
+        by_name.setdefault(name, []).append(list(u.idx))
+    out: list[tuple[str | None, list[int]]] = []
+    for name, members in by_name.items():
+        if name is None:
+            out.extend((None, m) for m in members)
+        elif len(members) == 2 and all(len(m) == 1 for m in members) and name in _SHAPES and "two" in _SHAPES[name]:
+            out.append((name, members[0] + members[1]))  # a pair mode split into two real roots
+        else:
+            out.append((name, members[0]))
+            out.extend((None, m) for m in members[1:])
+    rank = {name: k for k, name in enumerate(_SCORERS)}
+    named = sorted((g for g in out if g[0] is not None), key=lambda g: rank.get(str(g[0]), len(rank)))
+    return named + [g for g in out if g[0] is None]
