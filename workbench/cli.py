@@ -630,4 +630,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def entry() -> None:
     sys.exit(main())
+
+
+from . import cli_gain  # noqa: E402, F401  (registers `gain`)
 from . import cli_jsbsim  # noqa: E402, F401  (registers `import-jsbsim`)

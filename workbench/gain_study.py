@@ -239,5 +239,3 @@ def _loop_dict(loop: Loop) -> dict[str, Any]:
     if loop.sample_period is not None:
         d["sample_period"] = {"value": loop.sample_period, "unit": "s"}
     return d
-
-

@@ -106,14 +106,8 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
     ctx = context(ca, metrics)
     if catalogue is not None:
         findings = evaluate_condition(catalogue, ca.aircraft.basis, ctx)
-    modes: dict[str, Any] = {}
-    notes: list[str] = []
-    for axis in AXES:
-        if axis in ca.modes:
-            ms = ca.modes[axis]
-            modes.update({name: m.as_dict() for name, m in ms.modes.items()})
-            notes.extend(f"{axis}: {n}" for n in ms.notes)
-    return {
+    modes, notes = _modes(ca.modes)
+    out = {
         "id": fc.id,
         "description": fc.description,
         "flight_condition": _flight_condition(fc),
@@ -138,6 +132,42 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
         "roll_response": _roll_history(cache.get("roll")),
         "engine_out": _engine_out_summary(cache.get("eo")),
         "findings": findings,
+    }
+    if ca.is_augmented:
+        out.update(_augmented(ca, findings, catalogue))
+    return out
+
+
+def _modes(modesets: dict) -> tuple[dict[str, Any], list[str]]:
+    modes: dict[str, Any] = {}
+    notes: list[str] = []
+    for axis in AXES:
+        if axis in modesets:
+            ms = modesets[axis]
+            modes.update({name: m.as_dict() for name, m in ms.modes.items()})
+            notes.extend(f"{axis}: {n}" for n in ms.notes)
+    return modes, notes
+
+
+_BARE_KEYS = ("requirement", "metric", "value", "unit", "level", "required_level", "status", "margin", "reason")
+
+
+def _augmented(ca: ConditionAnalysis, findings: list[dict[str, Any]], catalogue: Catalogue | None) -> dict[str, Any]:
+    """The bare airframe beside the augmented one, and each loop's study (sas_summary.py)."""
+    from .sas_summary import loop_summaries
+
+    bare = ca.bare()
+    bare_modes, bare_notes = _modes(bare.modes)
+    bare_findings: list[dict[str, Any]] = []
+    if catalogue is not None:
+        bm = compute_metrics(bare, {})
+        graded = evaluate_condition(catalogue, ca.aircraft.basis, context(bare, bm))
+        bare_findings = [{k: f.get(k) for k in _BARE_KEYS} for f in graded]
+    return {
+        "bare_modes": bare_modes,
+        "bare_mode_notes": bare_notes,
+        "bare_findings": bare_findings,
+        "sas": loop_summaries(ca, findings, catalogue),
     }
 
 
