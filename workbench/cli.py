@@ -632,5 +632,4 @@ def entry() -> None:
     sys.exit(main())
 
 
-from . import cli_gain  # noqa: E402, F401  (registers `gain`)
-from . import cli_jsbsim  # noqa: E402, F401  (registers `import-jsbsim`)
+from . import cli_gain, cli_jsbsim  # noqa: E402, F401  (register `gain` and `import-jsbsim`)

@@ -73,6 +73,9 @@ __all__ = [
     "asymptotes",
     "departure_angle",
     "gain_at",
+    "tf_margins",
+    "closed_loop_roots",
+    "error_constants",
     "pade_tf",
     "jury_stable",
     "critical_sample_period",
@@ -433,9 +436,9 @@ def loop_margins(bl: BrokenLoop, K: float) -> dict[str, float | None]:
     """
     L = -K * bl.sys
     gm, pm, _sm, wpc, wgc, _wms = control.stability_margins(L)
-    # a washout or a type-0 loop without a real phase crossover reports one at w = 0 with an
-    # astronomically large margin: that is an infinite margin
-    gm_ok = gm is not None and np.isfinite(gm) and 0 < gm < 1e8 and np.isfinite(wpc) and wpc > 0
+    # a washout (L(0) = 0) reports a "phase crossover" at w = 0 with an astronomically large
+    # margin: that is an infinite margin. A finite one at w = 0 is real: a root crossing s = 0
+    gm_ok = gm is not None and np.isfinite(gm) and 0 < gm < 1e8 and np.isfinite(wpc)
     pm_ok = pm is not None and np.isfinite(pm)
     if pm_ok:  # the distance of the crossover phase from -180 deg, either way round
         pm = 180.0 - abs((pm - 180.0 + 180.0) % 360.0 - 180.0)
@@ -470,6 +473,35 @@ def departure_angle(num: list[float], den: list[float], pole: complex) -> float:
     others = [q for i, q in enumerate(p) if i != near]
     ang = sum(np.angle(pole - q, deg=True) for q in z) - sum(np.angle(pole - q, deg=True) for q in others) - 180.0
     return float((ang + 180.0) % 360.0 - 180.0)
+
+
+def tf_margins(num: list[float], den: list[float]) -> dict[str, float | None]:
+    """Margins of the negative-feedback loop L = num/den (the textbook's form, K = 1)."""
+    sys = control.ss(control.tf(num, den))
+    bl = BrokenLoop(sys, np.asarray(sys.A), np.asarray(sys.B)[:, 0], np.asarray(sys.C)[0], float(sys.D[0, 0]), None)
+    m = loop_margins(bl, -1.0)  # u = -y closes num/den in negative feedback
+    if m["critical_gain"] is not None:
+        m["critical_gain"] = abs(m["critical_gain"])  # the factor on K = 1
+    return m
+
+
+def closed_loop_roots(num: list[float], den: list[float], K: float) -> np.ndarray:
+    """Roots of den + K num (negative feedback of K num/den)."""
+    n = np.pad(np.asarray(num, dtype=float), (len(den) - len(num), 0))
+    return np.roots(np.asarray(den, dtype=float) + K * n)
+
+
+def error_constants(num: list[float], den: list[float]) -> dict[str, float]:
+    """System type and the position, velocity and acceleration error constants K_P, K_V, K_A
+    of an open loop num/den (lim s->0 of s^k G), with inf where the limit is infinite."""
+    d = np.trim_zeros(np.asarray(den, dtype=float), "b")
+    kind = len(den) - len(d)  # free integrators
+    n0 = float(np.asarray(num, dtype=float)[-1])
+    base = n0 / float(d[-1])
+    out = {"type": float(kind)}
+    for k, name in enumerate(("K_P", "K_V", "K_A")):
+        out[name] = math.inf if k < kind else (base if k == kind else 0.0)
+    return out
 
 
 def gain_at(num: list[float], den: list[float], s: complex) -> float:
