@@ -34,6 +34,8 @@ __all__ = [
     "dutch_roll_chart",
     "roll_history_chart",
     "pole_map",
+    "root_locus_chart",
+    "bode_chart",
 ]
 
 LEVEL_COLOURS = {1: "#cfe8cf", 2: "#fff3b0", 3: "#ffd8a8", None: "#f4c7c3"}
@@ -342,4 +344,119 @@ def pole_map(modes: dict[str, dict[str, Any]], title: str) -> Figure:
     ax.set_ylim(-r, r)
     ax.legend(loc="upper left", fontsize=7)
     ax.grid(True, color="#eee", lw=0.5)
+    return fig
+
+
+# ------------------------------------------------------------- augmentation loops
+
+
+def _mode_level_grid(limits: dict[str, list[dict[str, Any]]], mode: str, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+    """Achieved Level (1, 2, 3; 4 worse) of a root at X + jY against the mode's zeta, wn and
+    zeta*wn limits of each Level (other conditions of the record are not s-plane ones)."""
+    wn = np.hypot(X, Y)
+    with np.errstate(all="ignore"):
+        values = {f"{mode}.zeta": -X / wn, f"{mode}.wn": wn, f"{mode}.zeta_wn": -X}
+    out = np.full(X.shape, 4.0)
+    for level in ("3", "2", "1"):
+        ok = np.ones(X.shape, dtype=bool)
+        for c in limits.get(level, []):
+            v = values.get(c["metric"])
+            if v is None:
+                continue
+            if c.get("min") is not None:
+                ok &= v >= c["min"]
+            if c.get("max") is not None:
+                ok &= v <= c["max"]
+        out[ok] = float(level)
+    return out
+
+
+def root_locus_chart(loop: dict[str, Any], title: str) -> Figure:
+    """Closed-loop roots along the gain sweep, the asymptotes, the chosen gain's roots, the
+    gains that reach Level 1 highlighted, and the graded mode's Level regions shaded."""
+    fig, ax = plt.subplots(figsize=(5.6, 4.6))
+    study = loop["study"] or {}
+    gains = study.get("gain", {}).get("value", [])
+    poles = study.get("poles", {}).get("value", [])
+    nominal = loop["nominal_poles"]["value"]
+    pts = [p for row in poles for p in row] + nominal
+    xs = [p[0] for p in pts] or [-1.0]
+    focus = [p for p in nominal if abs(p[0]) < 3 * max(1.0, max(abs(q[1]) for q in nominal))]
+    r = 1.3 * max([abs(p[0]) for p in focus] + [abs(p[1]) for p in focus] + [0.5])
+    x0, x1 = -r, max(0.15 * r, max(xs) * 1.1 if max(xs) > 0 else 0.15 * r)
+    if study:
+        X, Y = np.meshgrid(np.linspace(x0, x1, 240), np.linspace(-r, r, 240))
+        grid = _mode_level_grid(study.get("limits", {}), loop["mode"], X, Y)
+        colours = [LEVEL_COLOURS[1], LEVEL_COLOURS[2], LEVEL_COLOURS[3], LEVEL_COLOURS[None]]
+        ax.contourf(X, Y, grid, levels=[0.5, 1.5, 2.5, 3.5, 4.5], colors=colours, alpha=0.55, zorder=0)
+    l1 = study.get("ranges", {}).get("1", [])
+    for g, row in zip(gains, poles):
+        inside = any(lo <= g <= hi for lo, hi in l1)
+        ax.plot([p[0] for p in row], [p[1] for p in row], ls="none", marker=".", markersize=3.5 if inside else 2,
+                color="#1a7f37" if inside else "#555", zorder=2)
+    asy = loop["asymptotes"]
+    if asy.get("centroid"):
+        c = asy["centroid"]["value"]
+        for a in asy["angles"]["value"]:
+            t = math.radians(a)
+            ax.plot([c, c + 3 * r * math.cos(t)], [0, 3 * r * math.sin(t)], ls="--", lw=0.8, color="#8e44ad", zorder=1)
+        ax.plot([c], [0], marker="+", color="#8e44ad", markersize=9, label=f"asymptotes (centroid {c:.3g} 1/s)")
+    ax.plot([p[0] for p in nominal], [p[1] for p in nominal], ls="none", marker="x", color="#c0392b", markersize=8,
+            mew=2, zorder=4, label=f"chosen gain {loop['gain']['value']:.4g} {loop['gain']['unit']}")
+    ax.plot([], [], ls="none", marker=".", color="#1a7f37", label="gains reaching Level 1" + _ranges_text(l1, loop))
+    ax.axvline(0, color="#999", lw=0.8)
+    ax.axhline(0, color="#999", lw=0.8)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(-r, r)
+    ax.set_xlabel("real part  [1/s]")
+    ax.set_ylabel("imaginary part  [rad/s]")
+    ax.set_title(title)
+    handles = [Patch(facecolor=LEVEL_COLOURS[lv], edgecolor="#999", label=LEVEL_NAMES[lv]) for lv in (1, 2, 3, None)]
+    handles += ax.get_legend_handles_labels()[0]
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=7, framealpha=0.9)
+    ax.grid(True, color="#eee", lw=0.5)
+    return fig
+
+
+def _ranges_text(runs: list[list[float]], loop: dict[str, Any]) -> str:
+    if not runs:
+        return " (none in the sweep)"
+    return " (" + ", ".join(f"{a:.3g}–{b:.3g}" for a, b in runs) + f" {loop['gain']['unit']})"
+
+
+def bode_chart(loop: dict[str, Any], title: str) -> Figure:
+    """Magnitude and phase of the loop transfer function with the margins marked."""
+    b, m = loop["bode"], loop["margins"]
+    w = b["frequency"]["value"]
+    fig, (am, ap) = plt.subplots(2, 1, figsize=(5.6, 4.4), sharex=True)
+    am.semilogx(w, b["magnitude"]["value"], color="#1f3a93")
+    ap.semilogx(w, b["phase"]["value"], color="#1f3a93")
+    am.axhline(0, color="#999", lw=0.8)
+    phase = b["phase"]["value"]
+    wgc0 = m["gain_crossover"]["value"]
+    at = phase[int(np.argmin(np.abs(np.log(np.asarray(w) / wgc0))))] if wgc0 else float(np.mean(phase))
+    ref = -180.0 + 360.0 * round((at + 180.0) / 360.0)  # the odd multiple of 180 deg nearest the crossover phase
+    ap.axhline(ref, color="#999", lw=0.8)
+    gm, wpc = m["gain_margin"]["value"], m["phase_crossover"]["value"]
+    if gm is not None and wpc:
+        am.plot([wpc, wpc], [-gm, 0], color="#c0392b", lw=2, label=f"GM {gm:.3g} dB at {wpc:.3g} rad/s")
+    elif gm is not None:
+        am.plot([], [], color="#c0392b", label=f"GM {gm:.3g} dB at 0 rad/s (a real root crosses s = 0)")
+    else:
+        am.plot([], [], color="#c0392b", label="GM infinite (no phase crossover)")
+    pm, wgc = m["phase_margin"]["value"], m["gain_crossover"]["value"]
+    if pm is not None and wgc:
+        i = int(np.argmin(np.abs(np.log(np.asarray(w) / wgc))))
+        ap.plot([wgc, wgc], [phase[i], ref], color="#1a7f37", lw=2, label=f"PM {pm:.3g} deg at {wgc:.3g} rad/s")
+        am.axvline(wgc, color="#1a7f37", lw=0.6, ls=":")
+    else:
+        ap.plot([], [], color="#1a7f37", label="PM: no gain crossover")
+    am.set_ylabel("magnitude  [dB]")
+    ap.set_ylabel("phase  [deg]")
+    ap.set_xlabel("frequency  [rad/s]")
+    am.set_title(title)
+    am.legend(loc="best", fontsize=7)
+    ap.legend(loc="best", fontsize=7)
+    for a in (am, ap):
+        a.grid(True, color="#eee", lw=0.5, which="both")
     return fig

@@ -296,6 +296,33 @@ def _poles(cond: dict, png: bool = False) -> Chart | None:
     )
 
 
+def _sas_charts(cond: dict, png: bool = False) -> list[Chart]:
+    """Root locus and Bode plot of every loop (the numbers of the results' sas section)."""
+    out = []
+    for lp in cond.get("sas", []):
+        st = lp["study"]
+        graded = f" graded by {st['requirement']} on {st['metric']}" if st else ""
+        out.append(
+            _chart(
+                f"Root locus: {lp['name']}",
+                charts.root_locus_chart(lp, f"Root locus of the {lp['name']} ({lp['input']} → {lp['surface']})"),
+                f"Closed-loop roots as the {lp['name']} gain is swept{graded}; shading: the Level that a "
+                f"{lp['mode'].replace('_', ' ')} root at that point would achieve (the record's ζ, ω_n and ζω_n "
+                "limits of this condition); green points: gains inside the Level-1 range; × the chosen gain.",
+                png,
+            )
+        )
+        out.append(
+            _chart(
+                f"Bode plot: {lp['name']}",
+                charts.bode_chart(lp, f"Loop transfer function of the {lp['name']} at the chosen gain"),
+                "L(jω) = −gain·H·actuator·(input/surface), the other loops closed; gain and phase margins marked.",
+                png,
+            )
+        )
+    return out
+
+
 def condition_charts(cat: Catalogue, doc: dict, cond: dict, png: bool = False) -> list[Chart]:
     ctx = _context(doc, cond)
     out = [
@@ -305,6 +332,7 @@ def condition_charts(cat: Catalogue, doc: dict, cond: dict, png: bool = False) -
         _times(cat, cond, ctx, png),
         _roll(cat, cond, ctx, png),
         _poles(cond, png),
+        *_sas_charts(cond, png),
     ]
     return [c for c in out if c is not None]
 
@@ -461,9 +489,25 @@ def build_view(
                 "findings_view": [{**f, "limits_text": _limits_text(f), "cell": _cell(f)} for f in findings],
                 "unevaluated_groups": _groups(f for f in findings if f["status"] == "not-evaluated"),
                 "charts": condition_charts(cat, doc, cond, png) if with_charts else [],
+                "side_by_side": _side_by_side(cond),
             }
         )
     return v
+
+
+def _side_by_side(cond: dict) -> list[dict]:
+    """Bare and augmented findings of an augmented condition, graded in either."""
+    if "bare_findings" not in cond:
+        return []
+    bare = {f["requirement"]: f for f in cond["bare_findings"]}
+    rows = []
+    for f in cond["findings"]:
+        b = bare.get(f["requirement"])
+        if b is None or (f["status"] not in ("pass", "fail") and b["status"] not in ("pass", "fail")):
+            continue
+        rows.append({"requirement": f["requirement"], "metric": f["metric"], "unit": f["unit"], "bare": b,
+                     "bare_cell": _cell(b), "aug": f, "aug_cell": _cell(f)})
+    return rows
 
 
 # ------------------------------------------------------------------- rendering

@@ -149,7 +149,9 @@ def _modes(modesets: dict) -> tuple[dict[str, Any], list[str]]:
     return modes, notes
 
 
-_BARE_KEYS = ("requirement", "metric", "value", "unit", "level", "required_level", "status", "margin", "reason")
+_BARE_KEYS = (
+    "requirement", "grading", "metric", "value", "unit", "level", "required_level", "status", "margin", "reason",
+)
 
 
 def _augmented(ca: ConditionAnalysis, findings: list[dict[str, Any]], catalogue: Catalogue | None) -> dict[str, Any]:

@@ -87,6 +87,10 @@ def _study(ca: ConditionAnalysis, loop: Loop, finding: dict[str, Any] | None, ca
     return out
 
 
+def _sorted_roots(r: np.ndarray) -> list[list[float]]:
+    return [[float(z.real), float(z.imag)] for z in sorted((complex(x) for x in r), key=lambda z: (z.real, z.imag))]
+
+
 def loop_summaries(
     ca: ConditionAnalysis, findings: list[dict[str, Any]], catalogue: Catalogue | None
 ) -> list[dict[str, Any]]:
@@ -111,6 +115,7 @@ def loop_summaries(
                 "makes the closed loop unstable" + ("" if t_crit is not None else ": none up to 2 s"),
             },
             "study": _study(ca, loop, governing_finding(loop, findings), catalogue),
+            "nominal_poles": {"value": _sorted_roots(np.linalg.eigvals(aug.model.A)), "unit": "1/s"},
         }
         if aug.sample_period is not None:
             d["z_eigenvalues"] = [[z.real, z.imag] for z in sorted(aug.z_eigenvalues, key=lambda z: (z.real, z.imag))]
