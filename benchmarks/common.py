@@ -31,7 +31,8 @@ def perturbed_models(n: int, seed: int = 0):
             if isinstance(v, float) and v != 0.0 and k not in ("CL", "CD"):
                 d[k] = v * rng.uniform(0.8, 1.2)
         ca = analyse_condition(ac, dataclasses.replace(fc, **{block: d}))
-        if "longitudinal" in ca.models and "lateral" in ca.models:
-            lon.append(ca.models["longitudinal"])
-            lat.append(ca.models["lateral"])
+        models = ca.bare_models or ca.models  # the airframes (an augmented condition's loops add states)
+        if "longitudinal" in models and "lateral" in models:
+            lon.append(models["longitudinal"])
+            lat.append(models["lateral"])
     return lon, lat

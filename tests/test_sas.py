@@ -25,6 +25,7 @@ from workbench.gain_study import gain_study
 from workbench.sas import (
     Loop,
     asymptotes,
+    close,
     closed_loop_roots,
     departure_angle,
     element_tf,
@@ -402,3 +403,35 @@ def test_gain_command_is_deterministic_and_fails_cleanly(tmp_path, capsys):
     assert "boeing-747-yaw-damper.yaml" in err and "cruise-40kft" in err and "'sas'" in err
     assert err.count("\n") == 1 and "Traceback" not in err and not bad.exists()
     assert main([*args[:-1], "3:1", "--json", str(bad)]) == 2 and not bad.exists()
+
+
+def _roll_model():
+    """VC-31's plant as a lateral model: p_dot = L_p p + L_da da, phi_dot = p (beta, r decoupled)."""
+    from workbench.linear_model import LAT_STATES, LinearModel
+
+    A = np.diag([-1.0, -10.0, -1.0, 0.0])
+    A[3, 1] = 1.0
+    B = np.zeros((4, 2))
+    B[1, 0] = 60.0
+    return LinearModel("lateral", A, B, LAT_STATES, ("aileron", "rudder"), 100.0, 0.0, 0.0, "test")
+
+
+@pytest.mark.parametrize("K", [0.5, 2.0])
+def test_critical_sample_period_of_the_roll_loop(K):
+    from workbench.sas import critical_sample_period
+
+    loop = Loop(name="bank hold", input="phi", surface="aileron", gain=-K)  # delta_a = -K phi
+    t_crit = critical_sample_period(_roll_model(), [loop])
+
+    def unstable(T: float) -> bool:  # independent: control.c2d of K*60/(s(s+10)) and feedback
+        g = control.c2d(control.tf([60.0 * K], [1.0, 10.0, 0.0]), T, method="zoh")
+        return max(abs(control.poles(control.feedback(g, 1)))) >= 1
+
+    lo, hi = 1e-3, 2.0
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if unstable(mid) else (mid, hi)
+    assert t_crit == pytest.approx(hi, rel=2e-3)  # the product bisects to 0.1 %
+    # the analog loop is stable at any gain (n - m = 2); sampling makes it unstable
+    aug = close(_roll_model(), [loop])
+    assert max(np.linalg.eigvals(aug.model.A).real) < 0
