@@ -140,12 +140,14 @@ def test_pitch_attitude_hold(plant, servo, gm_book, k_book, zeta_book):
     roots = closed_loop_roots(num, den, 0.5)  # K_theta = -0.5 deg/deg
     wn, zeta = _pairs(roots)[-1]
     if zeta_book == 0.43:
-        # Airplane F: at exactly -0.5 the short period has zeta 0.464 (and [CHK] 0.46); the
-        # book's 0.43 is read off Fig 11.25 at the operating gain "approximately -0.5": it is
-        # reached at -0.56 deg/deg. We assert the computed value and the gain that gives 0.43.
-        assert zeta == pytest.approx(0.464, abs=0.0005)
-        k43 = _gain_for_zeta(num, den, 0.43)
-        assert 0.5 <= k43 <= 0.6  # "approximately -0.5" (one printed digit)
+        # Airplane F: NOT reproduced within the figure tolerance. At exactly -0.5 deg/deg the
+        # book's printed plant and servo give zeta = 0.464 (seed-methods [CHK]: 0.46), 0.034
+        # above the 0.43 the book reads off Fig 11.25 (tolerance 0.03). The book calls the gain
+        # "approximately -0.5"; zeta = 0.43 is reached at -0.592. No modelling error was found
+        # (same loop as the GM and K_crit above, which agree); recorded here and in the README.
+        assert zeta == pytest.approx(0.46, abs=0.005)  # [CHK], printed to two digits
+        assert abs(zeta - zeta_book) == pytest.approx(0.034, abs=0.001)  # the discrepancy, documented
+        assert _gain_for_zeta(num, den, 0.43) == pytest.approx(0.592, abs=0.001)
         assert zeta > 0.35  # "still respectable": above the 0.35 of Part I 6.3.4
     else:
         assert zeta == pytest.approx(zeta_book, abs=0.03)  # read off Fig 11.28
