@@ -411,7 +411,8 @@ def root_locus_chart(loop: dict[str, Any], title: str) -> Figure:
     ax.set_xlabel("real part  [1/s]")
     ax.set_ylabel("imaginary part  [rad/s]")
     ax.set_title(title)
-    handles = [Patch(facecolor=LEVEL_COLOURS[lv], edgecolor="#999", label=LEVEL_NAMES[lv]) for lv in (1, 2, 3, None)]
+    levels = (1, 2, 3, None)
+    handles: list[Any] = [Patch(facecolor=LEVEL_COLOURS[lv], edgecolor="#999", label=LEVEL_NAMES[lv]) for lv in levels]
     handles += ax.get_legend_handles_labels()[0]
     ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=7, framealpha=0.9)
     ax.grid(True, color="#eee", lw=0.5)

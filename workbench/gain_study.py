@@ -47,7 +47,11 @@ class _Grader:
     def finding(self, gain: float) -> dict[str, Any]:
         from .results import context  # results imports this module's users; keep the import local
 
-        ca = analyse_condition(self.ac, self.fc, {self.loop.name: gain})
+        try:
+            ca = analyse_condition(self.ac, self.fc, {self.loop.name: gain})
+        except InputError as exc:  # e.g. a sampled loop with a root on the negative real z axis
+            return {"status": "not-evaluated", "level": None, "metric": None, "unit": None, "value": None,
+                    "margin": None, "reason": exc.message}
         metrics = compute_metrics(ca, {}, record_metrics(self.rec))
         document = self.catalogue.document_of(self.rec).document
         return evaluate_record(self.rec, self.grading, context(ca, metrics), document)
