@@ -199,9 +199,13 @@ BUSINESS_JET = control.tf([-11930, -7652, -78.52], [676, 1359, 5440, 57.44, 45.8
 
 
 def _pilot(**elements) -> tuple[float, float]:
-    """Closed-loop short period with the pilot K_p = -0.10 (contract gain 0.10)."""
+    """Closed-loop short period with the pilot K_p = -0.10 (contract gain 0.10). The book's
+    lead (0.1 s + 1) has no lag beside it: it is applied to the plant here (an aircraft-file
+    loop needs the pilot's neuromuscular lag for a proper H(s))."""
+    lead = elements.pop("lead", None)
     pilot = Loop(name="pilot", input="theta", surface="elevator", gain=0.10, **elements)
-    num, den = _poly(-pilot.gain * element_tf(pilot) * BUSINESS_JET)
+    h = element_tf(pilot) * (control.tf([0.1, 1.0], [1.0]) if lead else 1)
+    num, den = _poly(-pilot.gain * h * BUSINESS_JET)
     return _pairs(closed_loop_roots(num, den, 1.0))[-1]
 
 
@@ -345,6 +349,8 @@ def test_loop_units_and_sign_errors():
         Loop(name="x", input="r", surface="elevator", gain=1)
     with pytest.raises(ValueError, match="gain"):
         Loop(name="x", input="r", surface="rudder", gain="1 ft")
+    with pytest.raises(ValueError, match="proper"):
+        Loop(name="pilot", input="theta", surface="elevator", gain=0.1, lead="0.1 s")
 
 
 def test_file_errors_name_the_key():
@@ -437,3 +443,31 @@ def test_critical_sample_period_of_the_roll_loop(K):
     # the analog loop is stable at any gain (n - m = 2); sampling makes it unstable
     aug = close(_roll_model(), [loop])
     assert max(np.linalg.eigvals(aug.model.A).real) < 0
+
+
+PILOT = """
+sas:
+  - name: pilot
+    input: theta
+    surface: elevator
+    gain: 0.5            # K_p = -0.5 deg/deg in the textbook's sign
+    delay: 0.2 s
+    lead: 0.3 s
+    lag: 0.1 s           # the neuromuscular lag T_N
+"""
+
+
+def test_pilot_closing_the_pitch_attitude_loop_of_the_nt33a():
+    ac = parse_aircraft((DB / "nt-33a.yaml").read_text() + PILOT, "nt-33a-pilot.yaml")
+    ca = analyse_condition(ac, ac.condition("FC1"))
+    m = ca.bare_models["longitudinal"]
+    plant = control.ss(m.A, m.B, np.eye(4)[[3]], [[0.0]])  # theta / elevator
+    pilot = 0.5 * control.tf([0.3, 1.0], [0.1, 1.0]) * pade_tf(0.2, 1)
+    want = np.sort_complex(np.asarray(control.poles(control.feedback(plant, pilot, sign=+1))))
+    got = np.sort_complex(np.linalg.eigvals(ca.models["longitudinal"].A))
+    assert np.allclose(got, want, atol=1e-8)
+    sp, sp0 = ca.modes["longitudinal"].modes["short_period"], ca.bare_modes["longitudinal"].modes["short_period"]
+    assert sp.wn > sp0.wn  # a pure-gain attitude loop stiffens the short period ...
+    no_delay = parse_aircraft((DB / "nt-33a.yaml").read_text() + PILOT.replace("    delay: 0.2 s\n", ""), "p.yaml")
+    sp_nd = analyse_condition(no_delay, no_delay.condition("FC1")).modes["longitudinal"].modes["short_period"]
+    assert sp.zeta < sp_nd.zeta  # ... and the reaction-time delay costs damping

@@ -153,6 +153,11 @@ class Loop(BaseModel):
                 f"input {self.input!r} is {INPUT_AXIS[self.input]} but surface {self.surface!r} is "
                 f"{SURFACE_AXIS[self.surface]}: a loop must stay in one axis"
             )
+        if self.lead is not None and self.lag is None and self.sensor is None:
+            raise ValueError(
+                "a lead (T s + 1) needs a lag or a sensor lag beside it (H(s) must be proper; "
+                "for a pilot, the neuromuscular lag T_N)"
+            )
         unit = GAIN_UNITS[self.input]
         try:
             object.__setattr__(self, "gain", to_internal(self.gain, unit))
