@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import parse_aircraft
+from workbench.aircraft import load_aircraft, parse_aircraft
 from workbench.analysis import analyse_condition
 from workbench.catalogue import load_catalogue
 from workbench.cli import main
@@ -471,3 +471,34 @@ def test_pilot_closing_the_pitch_attitude_loop_of_the_nt33a():
     no_delay = parse_aircraft((DB / "nt-33a.yaml").read_text() + PILOT.replace("    delay: 0.2 s\n", ""), "p.yaml")
     sp_nd = analyse_condition(no_delay, no_delay.condition("FC1")).modes["longitudinal"].modes["short_period"]
     assert sp.zeta < sp_nd.zeta  # ... and the reaction-time delay costs damping
+
+
+def test_report_shows_bare_and_augmented_and_the_loop_charts():
+    from workbench import charts
+    from workbench.report import build_view, render_html
+    from workbench.results import results_document
+
+    cat = load_catalogue()
+    doc = results_document(load_aircraft(DB / "boeing-747-yaw-damper.yaml"), catalogue=cat)
+    cond = doc["conditions"][0]
+    loop = cond["sas"][0]
+    # the root-locus shading grades a root as the catalogue does: the bare and the augmented
+    # Dutch roll land in the Levels of their findings
+    for modes, findings in ((cond["bare_modes"], cond["bare_findings"]), (cond["modes"], cond["findings"])):
+        re, im = modes["dutch_roll"]["eigenvalues"][0]
+        f = next(f for f in findings if f["requirement"] == "MIL-F-8785C 3.3.1.1")
+        level = charts._mode_level_grid(loop["study"]["limits"], "dutch_roll", np.array([re]), np.array([im]))[0]
+        assert level == f["level"]
+    fig = charts.root_locus_chart(loop, "t")
+    ax = fig.axes[0]
+    assert "[1/s]" in ax.get_xlabel() and "[rad/s]" in ax.get_ylabel()
+    chosen = next(ln for ln in ax.lines if ln.get_label().startswith("chosen gain"))
+    assert sorted(chosen.get_xdata()) == sorted(p[0] for p in loop["nominal_poles"]["value"])
+    bode = charts.bode_chart(loop, "t")
+    assert [a.get_ylabel() for a in bode.axes] == ["magnitude  [dB]", "phase  [deg]"]
+    assert any(ln.get_label().startswith("PM 80.4 deg") for ln in bode.axes[1].lines)
+    html = render_html(build_view(doc, cat))
+    assert "Root locus: yaw damper" in html and "Bode plot: yaw damper" in html
+    row = html[html.index('<tr data-requirement="MIL-F-8785C 3.3.1.1">') :].split("</tr>")[0]
+    assert "3✗" in row and "badge l1" in row
+    assert "0.8648 to 3.894 rad/(rad/s)" in html
