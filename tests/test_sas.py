@@ -502,3 +502,22 @@ def test_report_shows_bare_and_augmented_and_the_loop_charts():
     row = html[html.index('<tr data-requirement="MIL-F-8785C 3.3.1.1">') :].split("</tr>")[0]
     assert "3✗" in row and "badge l1" in row
     assert "0.8648 to 3.894 rad/(rad/s)" in html
+
+
+def test_vc24_altitude_hold_drives_the_phugoid_unstable():
+    """Roskam 11.5.2: with K_h = -0.02 deg/ft "the phugoid mode is driven unstable at very low
+    feedback gain" (qualitative; the book's airplane TF is not given): the 747 FC2 approach."""
+    block = "\nsas:\n  - name: altitude hold\n    input: h\n    surface: elevator\n    gain: {g}\n    actuator: 20 1/s\n"
+    zetas = []
+    for g in ("0.001 deg/ft", "0.005 deg/ft", "0.02 deg/ft"):
+        ac = _747_with(block.format(g=g))
+        ca = analyse_condition(ac, ac.condition("FC2"))
+        m = ca.bare_models["longitudinal"]
+        C = m.V * (np.eye(4)[3] - np.eye(4)[1])  # h_dot = V (theta - alpha)
+        plant = control.ss(m.A, m.B, C[None, :], [[0.0]]) * control.tf([20.0], [1.0, 20.0])
+        K = math.radians(float(g.split()[0]))
+        want = np.sort_complex(np.asarray(control.poles(control.feedback(plant, K * control.tf([1.0], [1.0, 0.0]), sign=+1))))
+        assert np.allclose(np.sort_complex(np.linalg.eigvals(ca.models["longitudinal"].A)), want, atol=1e-9)
+        zetas.append(ca.modes["longitudinal"].modes["phugoid"].zeta)
+    bare = ca.bare_modes["longitudinal"].modes["phugoid"].zeta
+    assert bare > zetas[0] > 0 > zetas[1] > zetas[2]  # unstable from 0.005 deg/ft on

@@ -5,7 +5,7 @@ a condition (a condition's list replaces the aircraft's)::
 
     sas:
       - name: yaw damper
-        input: r               # u, alpha, q, theta, nz, beta, p, r, phi
+        input: r               # u, alpha, q, theta, nz, h, beta, p, r, phi
         surface: rudder        # elevator, aileron or rudder
         gain: 1.0              # surface command = gain * H(s) * input (rad per input unit)
         washout: 3 s           # optional: H includes tau s/(tau s + 1)
@@ -27,7 +27,9 @@ the rudder trailing edge left, yawing the nose left), the book's pitch-attitude 
 
 Sensors are body-fixed: ``p`` and ``r`` are the body-axis rates (the model's states are
 stability-axis rates; they are rotated by the trim angle of attack), ``nz`` the normal load
-factor at the c.g. (g), ``u`` the airspeed perturbation (ft/s), angles in rad. The pilot's
+factor at the c.g. (g), ``u`` the airspeed perturbation (ft/s), ``h`` the altitude
+perturbation (ft; the integral of V gamma, so an altitude-hold loop adds that integrator),
+angles in rad. The pilot's
 commands reach the surface directly; a loop adds its (actuated) command in series, so the
 model's inputs stay the pilot's surface commands.
 
@@ -82,7 +84,7 @@ __all__ = [
 ]
 
 INPUT_AXIS = {
-    **dict.fromkeys(("u", "alpha", "q", "theta", "nz"), "longitudinal"),
+    **dict.fromkeys(("u", "alpha", "q", "theta", "nz", "h"), "longitudinal"),
     **dict.fromkeys(("beta", "p", "r", "phi"), "lateral"),
 }
 SURFACE_AXIS = {"elevator": "longitudinal", "aileron": "lateral", "rudder": "lateral"}
@@ -97,6 +99,7 @@ GAIN_UNITS = {
     "p": "rad/(rad/s)",
     "r": "rad/(rad/s)",
     "nz": "rad/g_load",
+    "h": "rad/ft",
 }
 #: the mode a loop is meant to change, by its input (``mode:`` overrides)
 DEFAULT_MODE = {
@@ -109,6 +112,7 @@ DEFAULT_MODE = {
     "nz": "short_period",
     "theta": "short_period",
     "u": "phugoid",
+    "h": "phugoid",
 }
 MODES = ("short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral")
 
@@ -119,7 +123,7 @@ class Loop(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     name: str
-    input: Literal["u", "alpha", "q", "theta", "nz", "beta", "p", "r", "phi"]
+    input: Literal["u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi"]
     surface: Literal["elevator", "aileron", "rudder"]
     gain: Any
     washout: PosTime | None = None
@@ -190,6 +194,8 @@ def pade_tf(tau: float, order: int = 1) -> control.TransferFunction:
 def element_tf(loop: Loop) -> control.TransferFunction:
     """H(s) of the loop: sensor lag, washout, lead, lag and delay (gain and actuator apart)."""
     h = control.tf([1.0], [1.0])
+    if loop.input == "h":  # the altimeter: h = integral of V gamma (the sensor row gives V gamma)
+        h = control.tf([1.0], [1.0, 0.0])
     if loop.sensor is not None:
         h = h * control.tf([1.0], [loop.sensor, 1.0])
     if loop.washout is not None:
@@ -222,6 +228,9 @@ def _sensor_rows(model: LinearModel, signal: str) -> tuple[np.ndarray, np.ndarra
         # p_body = c p_s - s r_s; r_body = s p_s + c r_s
         C[ip], C[ir] = (c, -s) if signal == "p" else (s, c)
         return C, np.zeros(m)
+    if signal == "h":  # h_dot = V gamma; element_tf integrates it
+        _A, _B, C1, D1 = model.output("gamma")
+        return model.V * C1[0], model.V * D1[0]
     _A, _B, C1, D1 = model.output(signal)
     return C1[0], D1[0]
 
