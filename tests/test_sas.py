@@ -521,3 +521,14 @@ def test_vc24_altitude_hold_drives_the_phugoid_unstable():
         zetas.append(ca.modes["longitudinal"].modes["phugoid"].zeta)
     bare = ca.bare_modes["longitudinal"].modes["phugoid"].zeta
     assert bare > zetas[0] > 0 > zetas[1] > zetas[2]  # unstable from 0.005 deg/ft on
+
+
+def test_loop_on_a_missing_axis_is_an_input_error():
+    import dataclasses
+
+    from workbench.analysis import _check_loop_axes
+
+    ac = load_aircraft(DB / "boeing-747-100.yaml")
+    fc = dataclasses.replace(ac.condition("FC2"), sas=(Loop(name="yd", input="r", surface="rudder", gain=1.0),))
+    with pytest.raises(InputError, match="key 'sas': loop 'yd' needs the lateral model"):
+        _check_loop_axes(ac, fc, {})

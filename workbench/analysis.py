@@ -69,6 +69,17 @@ def _identify(ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel) 
         ) from None
 
 
+def _identify_augmented(ac: Aircraft, fc: FlightCondition, axis: str, aug: Augmented, bare: ModeSet) -> ModeSet:
+    try:
+        with np.errstate(all="ignore"):
+            return identify_closed_loop(aug.model, bare, aug.eigenvalues_scaled)
+    except (np.linalg.LinAlgError, ValueError):
+        raise InputError(
+            f"the augmented {axis} model has no eigen-decomposition (a defective closed loop)",
+            file=ac.path, condition=fc.id, key="sas",
+        ) from None
+
+
 def _close_loops(
     ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel, gains: dict[str, float]
 ) -> Augmented:
@@ -129,10 +140,8 @@ def analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float]
     }
     models = {axis: augmented[axis].model if axis in augmented else m for axis, m in bare.items()}
     modes = {
-        axis: identify_closed_loop(m, bare_modes[axis], augmented[axis].eigenvalues_scaled)
-        if axis in augmented
-        else bare_modes[axis]
-        for axis, m in models.items()
+        axis: _identify_augmented(ac, fc, axis, augmented[axis], bare_modes[axis]) if axis in augmented else ms
+        for axis, ms in bare_modes.items()
     }
     return ConditionAnalysis(ac, fc, models, modes, missing, bare, bare_modes, augmented)
 
