@@ -94,6 +94,8 @@ AERO_KEYS: dict[str, tuple[str, str, str]] = {
     # thrust: Roskam's C_Txu = dC_Tx/d(u/V); omitted means thrust independent of speed
     "CTx_u": ("dimensionless", "lon", "optional"),
     "CmT_u": ("dimensionless", "lon", "optional"),
+    # drag per q*cbar/(2V) (Etkin & Reid's C_xq = -CD_q); omitted means zero
+    "CD_q": ("dimensionless", "lon", "optional"),
     "CL_de": ("1/rad", "lon", _C),
     "CD_de": ("1/rad", "lon", _C),
     "Cm_de": ("1/rad", "lon", _C),
@@ -476,6 +478,7 @@ class FlightCondition:
     limits: Limits | None = None
     estimated: tuple[str, ...] = ()  # keys whose values carry `estimated:` provenance
     warnings: tuple[str, ...] = ()
+    derivation: tuple[str, ...] = ()  # how derived derivatives were obtained (workbench.nondimensional)
 
     @property
     def theta0(self) -> float:

@@ -32,6 +32,7 @@ from .units import G0
 
 __all__ = [
     "LinearModel",
+    "acceleration_derivatives",
     "ModelError",
     "longitudinal",
     "lateral",
@@ -167,6 +168,7 @@ def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     if "CmT_u" in d:
         Mu += qS * c * d["CmT_u"] / (Iyy * U)
     Xa = -qS * (d["CD_alpha"] - CL1) / m
+    Xq = -qS * c * d.get("CD_q", 0.0) / (2 * m * U)  # Etkin & Reid's C_xq = -CD_q (usually negligible)
     Zu = -qS * (CLu + 2 * CL1) / (m * U)
     Za = -qS * (d["CL_alpha"] + CD1) / m
     Zad = -qS * c * d["CL_alphadot"] / (2 * m * U)
@@ -180,7 +182,7 @@ def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     E = np.array([[1, 0, 0, 0], [0, U - Zad, 0, 0], [0, -Mad, 1, 0], [0, 0, 0, 1.0]])
     A = np.array(
         [
-            [Xu, Xa, 0.0, -G0 * math.cos(th1)],
+            [Xu, Xa, Xq, -G0 * math.cos(th1)],
             [Zu, Za, U + Zq, -G0 * math.sin(th1)],
             [Mu, Ma, Mq, 0.0],
             [0.0, 0.0, 1.0, 0.0],
@@ -201,14 +203,12 @@ def _trim_velocity(fc: FlightCondition, axes: str) -> tuple[float, float, float]
     return fc.V, 0.0, fc.gamma0
 
 
-def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
-    d = fc.dimensional or {}
-    axes = d["axes"]
-    U0, W0, th0 = _trim_velocity(fc, axes)
-    V = fc.V
+def acceleration_derivatives(d: dict, U0: float, W0: float) -> tuple[dict[str, float], list[str]]:
+    """X_udot, X_wdot, Z_udot, M_udot of a dimensional set in its axes (trim velocity U0, W0),
+    with the assumption made when the set leaves them blank."""
     assumptions: list[str] = []
     udot = {k: d.get(k) for k in ("X_udot", "X_wdot", "Z_udot", "M_udot")}
-    if axes == "body" and all(v is None for v in udot.values()) and W0 != 0.0:
+    if d["axes"] == "body" and all(v is None for v in udot.values()) and W0 != 0.0:
         # The unsteady (downwash-lag) terms are a normal force and a moment that depend
         # on alpha_dot = (U0 w_dot - W0 u_dot)/V^2, not on w_dot alone. Read the tabulated
         # body-axis Z_wdot, M_wdot that way and the other body-axis acceleration
@@ -225,6 +225,15 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
             "M_udot": -t * d["M_wdot"],
         }
         assumptions.append("w_dot derivatives act through alpha_dot (the u_dot and X terms follow from tan(alpha0))")
+    return {k: v or 0.0 for k, v in udot.items()}, assumptions
+
+
+def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
+    d = fc.dimensional or {}
+    axes = d["axes"]
+    U0, W0, th0 = _trim_velocity(fc, axes)
+    V = fc.V
+    udot, assumptions = acceleration_derivatives(d, U0, W0)
     Xud, Xwd, Zud, Mud = (udot[k] or 0.0 for k in ("X_udot", "X_wdot", "Z_udot", "M_udot"))
     E = np.array(
         [

@@ -202,6 +202,8 @@ def _cg_shift(d: dict[str, np.ndarray], dh: np.ndarray, e: np.ndarray) -> dict[s
     if "Cm_M" in d or "CL_M" in d:
         g["Cm_M"] = get("Cm_M") + dh * get("CL_M")
     g["CL_q"] = get("CL_q") - 2 * dh * get("CL_alpha")
+    if "CD_q" in d:
+        g["CD_q"] = d["CD_q"] - 2 * dh * get("CD_alpha")
     g["Cm_q"] = get("Cm_q") + dh * get("CL_q") - 2 * dh * get("Cm_alpha") - 2 * dh * dh * get("CL_alpha")
     for n, y in (("Cn_beta", "CY_beta"), ("Cn_p", "CY_p"), ("Cn_da", "CY_da"), ("Cn_dr", "CY_dr")):
         g[n] = get(n) + e * get(y)

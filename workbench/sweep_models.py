@@ -58,12 +58,13 @@ def longitudinal(ac: Aircraft, P: Points) -> StackedModel:
     Mad = qS * c * c * d["Cm_alphadot"] / (2 * Iyy * U)
     Mq = qS * c * c * d["Cm_q"] / (2 * Iyy * U)
     zero = np.zeros(n)
+    Xq = -qS * c * d.get("CD_q", zero) / (2 * m * U)
     Xde = -qS * d.get("CD_de", zero) / m
     Zde = -qS * d.get("CL_de", zero) / m
     Mde = qS * c * d.get("Cm_de", zero) / Iyy
     th1 = P.gamma0
     A = np.zeros((n, 4, 4))
-    A[:, 0] = np.stack([Xu, Xa, zero, np.full(n, -G0 * np.cos(th1))], axis=1)
+    A[:, 0] = np.stack([Xu, Xa, Xq, np.full(n, -G0 * np.cos(th1))], axis=1)
     A[:, 1] = np.stack([Zu, Za, U + Zq, np.full(n, -G0 * np.sin(th1))], axis=1)
     A[:, 2] = np.stack([Mu, Ma, Mq, zero], axis=1)
     A[:, 3, 2] = 1.0
