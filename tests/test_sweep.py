@@ -31,6 +31,11 @@ CASES = [
     ("cessna-310", "approach"),
     ("boeing-747-100", "FC2-ND"),
     ("boeing-747-100+", "FC2-ND"),  # with aileron travel and speeds (see _747_EXTRA)
+    # dimensional (converted at the condition, workbench.nondimensional): body axes, starred,
+    # primed (747 FC2, NT-33A FC1); stability axes, unprimed (Navion nominal)
+    ("boeing-747-100", "FC2"),
+    ("nt-33a", "FC1"),
+    ("navion", "nominal"),
 ]
 
 
@@ -69,6 +74,12 @@ def _consistent_file(tmp_path: Path, aid: str, cid: str, scale=(0.0, 0.0, 1.0)) 
     fc = ac.condition(cid)
     raw = _raw(aid)
     c = _condition(raw, cid)
+    if fc.dimensional is not None:
+        if scale == (0.0, 0.0, 1.0):
+            return _dimensional_file(tmp_path, aid, raw, c, fc)
+        fc = sweep_condition(ac, cid)  # off the condition the sweep holds the converted set
+        del c["dimensional"]
+        c["aero"] = dict(fc.aero)
     dV, dh, k = scale
     V, h, W = fc.V + dV, fc.altitude + dh, fc.weight * k
     q = 0.5 * isa(h).rho * V * V
@@ -89,6 +100,17 @@ def _consistent_file(tmp_path: Path, aid: str, cid: str, scale=(0.0, 0.0, 1.0)) 
     path = tmp_path / f"{aid.removesuffix('+')}.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
     return path, {"speed": V, "altitude": h, "weight": W}
+
+
+def _dimensional_file(tmp_path: Path, aid: str, raw: dict, c: dict, fc) -> tuple[Path, dict]:
+    """At its own speed, altitude and weight a dimensional condition converted at the ISA
+    dynamic pressure and Mach number (the sweep's) is what the sweep evaluates: the
+    condition with ``qbar`` and ``mach`` left to the ISA, its dimensional data unchanged."""
+    c.pop("qbar", None)
+    c.pop("mach", None)
+    path = tmp_path / f"{aid.removesuffix('+')}.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return path, {"speed": fc.V, "altitude": fc.altitude, "weight": fc.weight}
 
 
 def _run(args: list[str], capsys) -> tuple[int, str, str]:
@@ -301,10 +323,51 @@ def test_bad_specifications(tmp_path, capsys, extra, key):
     assert "Traceback" not in err and not out.exists() and list(tmp_path.iterdir()) == []
 
 
-def test_dimensional_condition_refused(tmp_path, capsys):
+def test_unconvertible_condition_refused(tmp_path, capsys):
+    """A dimensional condition the conversion cannot take (no inertias), and a state_space
+    block: one error line naming the file, condition and key, exit 2, nothing written."""
+    raw = _raw("boeing-747-100")
+    del _condition(raw, "FC2")["inertia"]
+    path = tmp_path / "boeing-747-100.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    for ac, cid, key in ((str(path), "FC2", "key 'inertia'"),
+                         (str(Path(__file__).parent / "data" / "c172p-jsbsim.yaml"), "h5000ft-v100ktas",
+                          "key '--condition'")):
+        rc, _o, err = _run(["sweep", ac, "--condition", cid, "--vary", "speed=200:300:3",
+                            "--json", str(tmp_path / "o.json")], capsys)
+        lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+        assert rc == 2 and len(lines) == 1 and "Traceback" not in err, err
+        assert lines[0].startswith(f"error: {ac}") and f"condition {cid!r}" in lines[0] and key in lines[0], lines[0]
+        assert not (tmp_path / "o.json").exists()
+
+
+def test_converted_condition_stated_in_assumptions(tmp_path, capsys):
+    out = tmp_path / "o.json"
     rc, _o, err = _run(["sweep", "boeing-747-100", "--condition", "FC2", "--vary", "speed=200:300:3",
-                        "--json", str(tmp_path / "o.json")], capsys)
-    assert rc == 2 and "cannot be re-scaled" in err and "FC2-ND" in err and not (tmp_path / "o.json").exists()
+                        "--json", str(out), "--quiet"], capsys)
+    assert rc == 0, err
+    text = " ".join(json.loads(out.read_text())["assumptions"])
+    assert "converted to stability-axis non-dimensional ones at condition FC2" in text
+    assert "held non-dimensionally" in text and "thrust independent of speed" in text
+
+
+def test_stacked_models_equal_linear_model_converted():
+    """The stacked models of a converted condition (with its CD_q) at the condition's own
+    trim equal linear_model's of the dimensional data."""
+    ac = load_aircraft(embedded_path("boeing-747-100"))
+    fc = sweep_condition(ac, "FC2")
+    assert fc.aero is not None and fc.aero["CD_q"] > 0.1
+    P = points(ac, fc, make_grid([Vary("speed", fc.V, fc.V, 1)]), np.arange(1), None)
+    q = P.qbar[0]
+    import dataclasses
+
+    fc2 = dataclasses.replace(ac.condition("FC2"), qbar=q, rho=P.rho[0], mach=P.mach[0])
+    fc2 = sweep_condition(dataclasses.replace(ac, conditions=(fc2,)), "FC2")  # converted at the ISA qbar
+    P = points(ac, fc2, make_grid([Vary("speed", fc.V, fc.V, 1)]), np.arange(1), None)
+    for stacked, single in ((stacked_longitudinal, longitudinal), (stacked_lateral, lateral)):
+        s, m = stacked(ac, P), single(ac, ac.condition("FC2"))
+        np.testing.assert_allclose(s.A[0], m.A, rtol=1e-9, atol=1e-12 * np.abs(m.A).max())
+        np.testing.assert_allclose(s.B[0], m.B, rtol=1e-9, atol=1e-12 * np.abs(m.B).max())
 
 
 def test_parse_vary_units():

@@ -34,8 +34,10 @@ moments and of the flow at the old reference point (alpha there is
 Assumptions of the transfer: the shift is along the stability x axis (the drag's moment
 arm is zero), the elevator re-trims (Cm = 0 at every point), the inertias are unchanged by
 the shift. Dimensional derivatives (CR-2144 tables) hold the dynamic pressure, mass and
-inertias of their condition inside every number, so they cannot be re-scaled: such a
-condition is refused with the reason.
+inertias of their condition inside every number: they are first converted, at the
+condition, to the equivalent stability-axis non-dimensional set
+(``workbench.nondimensional``, whose assumptions join the results'), which is then held.
+A ``state_space`` block cannot be re-scaled and is refused with the reason.
 """
 
 from __future__ import annotations
@@ -142,20 +144,24 @@ def make_grid(varies: list[Vary]) -> Grid:
 
 
 def sweep_condition(ac: Aircraft, cid: str) -> FlightCondition:
-    """The condition ``cid`` of ``ac``, if its derivatives can be re-scaled."""
+    """The condition ``cid`` of ``ac`` in the non-dimensional form a sweep re-scales
+    (dimensional derivatives converted at the condition, ``workbench.nondimensional``)."""
     fc = ac.condition(cid)
-    if fc.aero is None:
-        form = "a state_space block" if fc.state_space is not None else "dimensional derivatives"
-        alt = [c.id for c in ac.conditions if c.aero is not None]
-        hint = f"; conditions of this file with non-dimensional aero: {', '.join(alt)}" if alt else ""
+    if fc.aero is None and fc.state_space is not None:
+        alt = [c.id for c in ac.conditions if c.aero is not None or c.dimensional is not None]
+        hint = f"; conditions of this file with derivatives: {', '.join(alt)}" if alt else ""
         raise InputError(
-            f"condition {cid!r} gives {form}, which hold its dynamic pressure, mass and inertias and cannot be "
-            f"re-scaled to other speeds, altitudes or weights; a sweep needs non-dimensional `aero` derivatives{hint}",
+            f"condition {cid!r} gives a state_space block, which holds its dynamic pressure, mass and inertias and "
+            f"cannot be re-scaled to other speeds, altitudes or weights; a sweep needs derivatives{hint}",
             file=ac.path or ac.id,
             key="--condition",
         )
     if ac.cbar is None or ac.b is None:
         raise InputError("a sweep needs geometry.cbar and geometry.b", file=ac.path or ac.id, key="geometry")
+    if fc.aero is None:
+        from .nondimensional import converted_condition
+
+        fc = converted_condition(ac, fc)
     return fc
 
 
@@ -253,9 +259,10 @@ def points(ac: Aircraft, fc: FlightCondition, grid: Grid, index: np.ndarray, cg_
     return Points(index, V, h, W, dh, rho, V / a, qbar, mass, alpha, fc.gamma0, aero, inertia)
 
 
-def assumptions(grid: Grid, cg_ref: float | None) -> list[str]:
+def assumptions(grid: Grid, cg_ref: float | None, fc: FlightCondition | None = None) -> list[str]:
     out = [
         "non-dimensional derivatives of the condition held at every point; ISA atmosphere",
+        *(fc.derivation if fc is not None else ()),
         "trim CL = W cos(gamma0)/(qbar S); alpha = alpha0 + (CL - CL0)/CL_alpha; "
         "CD = CD0 + (CL - CL0) CD_alpha/CL_alpha",
         "inertias scale with the mass (radii of gyration held), rotated into the stability axes of each trim alpha",

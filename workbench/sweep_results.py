@@ -166,7 +166,7 @@ def sweep_document(job: SweepJob, res: SweepResult, catalogue: Catalogue, skippe
             for v in grid.varies
         ],
         "points": grid.size,
-        "assumptions": assumptions(grid, job.cg_ref),
+        "assumptions": assumptions(grid, job.cg_ref, fc),
         "requirements": reqs,
         "not_swept": skipped,
     }
