@@ -61,7 +61,8 @@ CONVERSION_ASSUMPTIONS = (
     "trim CL = W cos(gamma0)/(qbar S) at the condition",
     "starred X_u* (thrust and Mach effects) carried by an equivalent trim drag CD = -m V X_u/(2 qbar S), "
     "CD_u = 0, thrust independent of speed (no CTx_u): X_u exact at the condition, elsewhere -qbar S 2 CD/(m V)",
-    "Z_u*, M_u* held as CL_u, Cm_u (per u/V); a body-axis X_q = 0 becomes the stability-axis CD_q it implies",
+    "Z_u*, M_u* held as CL_u, Cm_u (per u/V, not re-scaled with Mach); the stability-axis X_q "
+    "(body-axis X_q and Z_q rotated) held as CD_q",
 )
 
 
