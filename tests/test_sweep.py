@@ -224,6 +224,18 @@ def test_cg_shift_formulas(tmp_path):
     assert P.aero["Cm_alpha"][0] == d["Cm_alpha"] and P.aero["Cm_q"][0] == d["Cm_q"]
 
 
+def test_cg_shift_of_converted_cd_q():
+    """A converted condition's CD_q moves with the flow at the old reference (alpha there
+    is alpha - 2 dh qhat), as CL_q does."""
+    ac = load_aircraft(embedded_path("boeing-747-100"))
+    fc = sweep_condition(ac, "FC2")
+    d = fc.aero
+    P = points(ac, fc, make_grid([Vary("cg", 0.25, 0.35, 2)]), np.arange(2), 0.25)
+    assert P.aero["CD_q"][0] == d["CD_q"]
+    assert P.aero["CD_q"][1] == pytest.approx(d["CD_q"] - 2 * 0.1 * d["CD_alpha"], rel=1e-12)
+    assert P.aero["CL_q"][1] == pytest.approx(d["CL_q"] - 2 * 0.1 * d["CL_alpha"], rel=1e-12)
+
+
 def test_vector_formula_matches_simpleeval():
     """Every limit formula of the catalogue, over arrays, equals simpleeval point by point."""
     cat = load_catalogue()

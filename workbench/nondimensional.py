@@ -11,15 +11,17 @@ the condition:
 1. body -> stability axes, a rotation by the trim angle of attack: forces and moments
    ``F_s = R F_b`` and perturbations ``x_b = R^T x_s`` with ``R = [[c, s], [-s, c]]``,
    so velocity and acceleration derivatives transform as ``R J R^T``, the q and control
-   derivatives of the forces as ``R F``, the moment rows as ``M R^T`` (Etkin & Reid,
-   *Dynamics of Flight*, 3rd ed., sect. 4.2 and 5.x; the CR-2144 blanks X_udot ... are
-   filled by ``linear_model.acceleration_derivatives``, whose alpha_dot reading leaves
-   no u_dot or X_wdot term in stability axes);
+   derivatives of the forces as ``R F``, the moment rows as ``M R^T`` (the small-
+   disturbance equations in general body axes, Etkin & Reid, *Dynamics of Flight*, 3rd
+   ed., ch. 4); the CR-2144 blanks X_udot ... are filled by
+   ``linear_model.acceleration_derivatives``, whose alpha_dot reading leaves no u_dot or
+   X_wdot term in stability axes;
 2. primed ``L'``, ``N'`` are un-primed with the inertias of their axes,
-   ``[L, N] = [[1, -Ixz/Ixx], [-Ixz/Izz, 1]] [L', N']`` (Roskam, *Airplane Flight
-   Dynamics* Part I, sect. 5.3), and the physical moments ``Ixx L``, ``Izz N`` rotated;
+   ``[L, N] = [[1, -Ixz/Ixx], [-Ixz/Izz, 1]] [L', N']`` (the definition of the primed
+   derivatives in CR-2144, inverted), and the physical moments ``Ixx L``, ``Izz N`` rotated;
 3. the workbench's own non-dimensional -> dimensional formulas (``linear_model._lon_aero``
-   and ``_lat_aero``, Roskam Part I Tables 5.1 and 5.2) are inverted term by term.
+   and ``_lat_aero``: the dimensional stability derivatives of Roskam, *Airplane Flight
+   Dynamics* Part I, ch. 5, and Etkin & Reid ch. 4) are inverted term by term.
 
 What the dimensional set does not determine, and is therefore assumed (stated in every
 result that uses the conversion):

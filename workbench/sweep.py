@@ -23,7 +23,7 @@ moments and of the flow at the old reference point (alpha there is
 - ``Cm_alpha' = Cm_alpha + dh CL_alpha`` (the static-margin relation
   ``Cm_alpha = CL_alpha (h - h_n)``, Etkin & Reid, *Dynamics of Flight*, 3rd ed., ch. 2);
   likewise ``Cm_alphadot``, ``Cm_u``, ``Cm_de`` with ``CL_alphadot``, ``CL_u``, ``CL_de``;
-- ``CL_q' = CL_q - 2 dh CL_alpha`` and
+- ``CL_q' = CL_q - 2 dh CL_alpha`` (and, when given, ``CD_q' = CD_q - 2 dh CD_alpha``) and
   ``Cm_q' = Cm_q + dh CL_q - 2 dh Cm_alpha - 2 dh^2 CL_alpha`` (the tail-arm dependence of
   Roskam, *Airplane Flight Dynamics* Part I, ch. 4, in general form);
 - ``Cn_beta' = Cn_beta + e CY_beta``, ``Cn_p' = Cn_p + e CY_p``, ``Cn_da' = Cn_da + e CY_da``,
