@@ -353,6 +353,21 @@ def test_unconvertible_condition_refused(tmp_path, capsys):
         assert not (tmp_path / "o.json").exists()
 
 
+def test_one_axis_condition_refused(tmp_path, capsys):
+    raw = _raw("nt-33a")
+    for c in raw["conditions"]:
+        block = c.get("dimensional") or c["aero"]
+        for k in [k for k in block if k[0] in "XZM" or k[:2] in ("CL", "CD", "Cm")]:
+            del block[k]
+    path = tmp_path / "nt-33a.yaml"
+    path.write_text(yaml.safe_dump(raw, sort_keys=False))
+    for cid in ("FC1", "FC1-ND"):
+        rc, _o, err = _run(["sweep", str(path), "--condition", cid, "--vary", "speed=300:400:3", "--quiet"], capsys)
+        lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+        assert rc == 2 and len(lines) == 1 and "Traceback" not in err, err
+        assert f"condition {cid!r}" in lines[0] and "no longitudinal set" in lines[0], lines[0]
+
+
 def test_converted_condition_stated_in_assumptions(tmp_path, capsys):
     out = tmp_path / "o.json"
     rc, _o, err = _run(["sweep", "boeing-747-100", "--condition", "FC2", "--vary", "speed=200:300:3",

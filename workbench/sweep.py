@@ -158,6 +158,15 @@ def sweep_condition(ac: Aircraft, cid: str) -> FlightCondition:
         )
     if ac.cbar is None or ac.b is None:
         raise InputError("a sweep needs geometry.cbar and geometry.b", file=ac.path or ac.id, key="geometry")
+    axes = (("longitudinal", fc.has_longitudinal), ("lateral", fc.has_lateral))
+    missing = [axis for axis, given in axes if not given]
+    if missing:
+        raise InputError(
+            f"a sweep needs both axes' derivatives; this condition has no {missing[0]} set",
+            file=ac.path or ac.id,
+            condition=cid,
+            key="--condition",
+        )
     if fc.aero is None:
         from .nondimensional import converted_condition
 
