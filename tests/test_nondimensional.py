@@ -65,17 +65,21 @@ def test_round_trip_models_equal(aid, cid):
         np.testing.assert_allclose(ev_c, ev_d, rtol=1e-8)
 
 
-def test_747_fc2_matches_table_ix2_where_it_should():
-    """FC2's converted set against Table IX-2's FC2-ND: the lift-curve, pitch and lateral
-    derivatives agree to the tables' rounding; the inferred drag is Table IX-2's CD."""
+def test_747_fc2_matches_table_ix2():
+    """FC2's converted set (from the body-axis, primed Tables IX-4/IX-8) against Table
+    IX-2's stability-axis FC2-ND: every derivative both give agrees to the tables' rounding
+    (2 %), the inferred trim drag included; the body-axis X_de is the tilt of the lift
+    (CD_de vanishes). Not compared: Cm_u, whose M_u* holds thrust effects Table IX-2 lacks."""
     ac = load_aircraft(embedded_path("boeing-747-100"))
     got = to_nondimensional(ac, ac.condition("FC2")).aero
     table = ac.condition("FC2-ND").aero
     assert table is not None
-    assert got["CD"] == pytest.approx(table["CD"], rel=0.02)
-    for k in ("CL_alpha", "Cm_alpha", "Cm_q", "Cm_de", "CY_beta", "Cl_beta", "Cn_beta", "Cl_p", "Cn_r", "Cn_dr"):
-        assert got[k] == pytest.approx(table[k], rel=0.06), k
-    assert got["CL"] == pytest.approx(table["CL"], rel=0.01)
+    keys = [k for k in table if k in got and not k.endswith("_u") and table[k] != 0]
+    assert len(keys) == 23
+    for k in keys:
+        assert got[k] == pytest.approx(table[k], rel=0.02), k
+    assert got["CL_u"] == pytest.approx(0.249 * table["CL_M"], rel=0.07)
+    assert abs(got["CD_de"]) < 1e-3
 
 
 def _with(aid: str, cid: str, edit) -> str:
