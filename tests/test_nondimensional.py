@@ -69,7 +69,8 @@ def test_747_fc2_matches_table_ix2():
     """FC2's converted set (from the body-axis, primed Tables IX-4/IX-8) against Table
     IX-2's stability-axis FC2-ND: every derivative both give agrees to the tables' rounding
     (2 %), the inferred trim drag included; the body-axis X_de is the tilt of the lift
-    (CD_de vanishes). Not compared: Cm_u, whose M_u* holds thrust effects Table IX-2 lacks."""
+    (CD_de vanishes). Not compared: Cm_u (-0.0075 from the starred M_u*, 0.067 from Table
+    IX-2's Cm_M: the tables disagree there)."""
     ac = load_aircraft(embedded_path("boeing-747-100"))
     got = to_nondimensional(ac, ac.condition("FC2")).aero
     table = ac.condition("FC2-ND").aero
