@@ -112,3 +112,16 @@ def test_missing_inertia_is_refused():
     with pytest.raises(InputError) as e:
         to_nondimensional(ac, ac.condition("FC2"))
     assert (e.value.key, e.value.condition, e.value.file) == ("inertia", "FC2", "t.yaml")
+
+
+def test_non_positive_equivalent_drag_is_stated():
+    """A positive (speed-unstable) X_u* still converts exactly, with the unphysical
+    equivalent drag said, not hidden."""
+    ac = parse_aircraft(_with("navion", "nominal", lambda c: c["dimensional"].update(X_u=0.02)), "navion.yaml")
+    fc = ac.condition("nominal")
+    conv = to_nondimensional(ac, fc)
+    assert conv.aero["CD"] < 0 and any("not positive" in n for n in conv.notes)
+    nd = converted_condition(ac, fc)
+    _close(longitudinal(ac, nd).A, longitudinal(ac, fc).A)
+    plain = load_aircraft(embedded_path("navion"))
+    assert not any("not positive" in n for n in to_nondimensional(plain, plain.condition("nominal")).notes)

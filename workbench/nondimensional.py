@@ -234,7 +234,13 @@ def to_nondimensional(ac: Aircraft, fc: FlightCondition) -> Conversion:
         f"condition {fc.id} (V {fc.V:.6g} ft/s, qbar {fc.qbar:.6g} lbf/ft^2, W {fc.weight:.6g} lbf) "
         "and held non-dimensionally"
     )
-    return Conversion(aero, (note, *CONVERSION_ASSUMPTIONS))
+    notes = [note, *CONVERSION_ASSUMPTIONS]
+    if aero.get("CD", 1.0) <= 0.0:
+        notes.append(
+            f"the equivalent trim drag CD = {aero['CD']:.4g} is not positive (stability-axis X_u* >= 0): "
+            "exact at the condition, but the speed damping it gives at other points is not physical"
+        )
+    return Conversion(aero, tuple(notes))
 
 
 def converted_condition(ac: Aircraft, fc: FlightCondition) -> FlightCondition:
