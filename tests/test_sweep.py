@@ -376,6 +376,7 @@ def test_converted_condition_stated_in_assumptions(tmp_path, capsys):
     text = " ".join(json.loads(out.read_text())["assumptions"])
     assert "converted to stability-axis non-dimensional ones at condition FC2" in text
     assert "held non-dimensionally" in text and "thrust independent of speed" in text
+    assert "w_dot derivatives act through alpha_dot" in text  # the dimensional model's reading, carried over
 
 
 def test_stacked_models_equal_linear_model_converted():

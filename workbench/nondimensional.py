@@ -235,6 +235,9 @@ def to_nondimensional(ac: Aircraft, fc: FlightCondition) -> Conversion:
         "and held non-dimensionally"
     )
     notes = [note, *CONVERSION_ASSUMPTIONS]
+    if fc.has_longitudinal:  # the reading of blank acceleration columns the dimensional model makes
+        R = _rotation(fc, axes)
+        notes += acceleration_derivatives(fc.dimensional, fc.V * R[0, 0], fc.V * R[0, 1])[1]
     if aero.get("CD", 1.0) <= 0.0:
         notes.append(
             f"the equivalent trim drag CD = {aero['CD']:.4g} is not positive (stability-axis X_u* >= 0): "
