@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import control
 import numpy as np
@@ -33,6 +34,8 @@ from .units import G0
 __all__ = [
     "LinearModel",
     "acceleration_derivatives",
+    "lon_derivatives",
+    "lat_derivatives",
     "ModelError",
     "longitudinal",
     "lateral",
@@ -150,38 +153,74 @@ def _solve(E: np.ndarray, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.
 # ------------------------------------------------------------------ longitudinal
 
 
+def lon_derivatives(
+    d: dict, m: Any, U: Any, qS: Any, c: float, Iyy: Any, mach: Any, weight: Any, gamma0: Any
+) -> dict[str, Any]:
+    """Stability-axis dimensional longitudinal derivatives (X_u ... M_de, per rad) from the
+    non-dimensional ones (Roskam Part I ch. 5; Etkin & Reid ch. 4). Scalars or arrays of
+    conditions alike: the sweep (``sweep_models``) stacks them."""
+    CL1, CD1 = d["CL"], d["CD"]
+    CLu = d.get("CL_u", mach * d.get("CL_M", 0.0))
+    CDu = d.get("CD_u", mach * d.get("CD_M", 0.0))
+    Cmu = d.get("Cm_u", mach * d.get("Cm_M", 0.0))
+    Xu = -qS * (CDu + 2 * CD1) / (m * U)
+    if "CTx_u" in d:
+        CTx1 = CD1 + weight * np.sin(gamma0) / qS  # X-force balance at trim
+        Xu = Xu + qS * (d["CTx_u"] + 2 * CTx1) / (m * U)
+    Mu = qS * c * Cmu / (Iyy * U)  # trimmed: Cm1 = 0
+    if "CmT_u" in d:
+        Mu = Mu + qS * c * d["CmT_u"] / (Iyy * U)
+    return {
+        "Xu": Xu,
+        "Xa": -qS * (d["CD_alpha"] - CL1) / m,
+        "Xq": -qS * c * d.get("CD_q", 0.0) / (2 * m * U),  # Etkin & Reid's C_xq = -CD_q (usually negligible)
+        "Zu": -qS * (CLu + 2 * CL1) / (m * U),
+        "Za": -qS * (d["CL_alpha"] + CD1) / m,
+        "Zad": -qS * c * d["CL_alphadot"] / (2 * m * U),
+        "Zq": -qS * c * d["CL_q"] / (2 * m * U),
+        "Mu": Mu,
+        "Ma": qS * c * d["Cm_alpha"] / Iyy,
+        "Mad": qS * c * c * d["Cm_alphadot"] / (2 * Iyy * U),
+        "Mq": qS * c * c * d["Cm_q"] / (2 * Iyy * U),
+        "Xde": -qS * d.get("CD_de", 0.0) / m,
+        "Zde": -qS * d.get("CL_de", 0.0) / m,
+        "Mde": qS * c * d.get("Cm_de", 0.0) / Iyy,
+    }
+
+
+def lat_derivatives(d: dict, m: Any, U: Any, qS: Any, b: float, Ixx: Any, Izz: Any) -> tuple[tuple, tuple, tuple]:
+    """(Y, L, N) stability-axis dimensional lateral derivatives, each (beta, p, r, da, dr),
+    from the non-dimensional ones; scalars or arrays alike (see :func:`lon_derivatives`)."""
+    Y = (
+        qS * d["CY_beta"] / (m * U),
+        qS * b * d["CY_p"] / (2 * m * U),
+        qS * b * d["CY_r"] / (2 * m * U),
+        qS * d.get("CY_da", 0.0) / m,
+        qS * d.get("CY_dr", 0.0) / m,
+    )
+
+    def moment(prefix: str, I: Any) -> tuple:
+        return (
+            qS * b * d[f"{prefix}_beta"] / I,
+            qS * b * b * d[f"{prefix}_p"] / (2 * I * U),
+            qS * b * b * d[f"{prefix}_r"] / (2 * I * U),
+            qS * b * d.get(f"{prefix}_da", 0.0) / I,
+            qS * b * d.get(f"{prefix}_dr", 0.0) / I,
+        )
+
+    return Y, moment("Cl", Ixx), moment("Cn", Izz)
+
+
 def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     d = fc.aero or {}
     assert ac.cbar is not None
-    m, U, qS, c = fc.mass, fc.V, fc.qbar * ac.S, ac.cbar
+    U = fc.V
     Iyy = _require(fc, ac, "the longitudinal aero set").Iyy  # Iyy is the same in body and stability axes
     th1 = fc.gamma0  # stability axes: the x axis is along the trim velocity
-    CL1, CD1 = d["CL"], d["CD"]
-    CLu = d.get("CL_u", fc.mach * d.get("CL_M", 0.0))
-    CDu = d.get("CD_u", fc.mach * d.get("CD_M", 0.0))
-    Cmu = d.get("Cm_u", fc.mach * d.get("Cm_M", 0.0))
-    assumptions = []
-    Xu = -qS * (CDu + 2 * CD1) / (m * U)
-    if "CTx_u" in d:
-        CTx1 = CD1 + fc.weight * math.sin(fc.gamma0) / qS  # X-force balance at trim
-        Xu += qS * (d["CTx_u"] + 2 * CTx1) / (m * U)
-    else:
-        assumptions.append("thrust independent of speed (no CTx_u given)")
-    Mu = qS * c * Cmu / (Iyy * U)  # trimmed: Cm1 = 0
-    if "CmT_u" in d:
-        Mu += qS * c * d["CmT_u"] / (Iyy * U)
-    Xa = -qS * (d["CD_alpha"] - CL1) / m
-    Xq = -qS * c * d.get("CD_q", 0.0) / (2 * m * U)  # Etkin & Reid's C_xq = -CD_q (usually negligible)
-    Zu = -qS * (CLu + 2 * CL1) / (m * U)
-    Za = -qS * (d["CL_alpha"] + CD1) / m
-    Zad = -qS * c * d["CL_alphadot"] / (2 * m * U)
-    Zq = -qS * c * d["CL_q"] / (2 * m * U)
-    Ma = qS * c * d["Cm_alpha"] / Iyy
-    Mad = qS * c * c * d["Cm_alphadot"] / (2 * Iyy * U)
-    Mq = qS * c * c * d["Cm_q"] / (2 * Iyy * U)
-    Xde = -qS * d.get("CD_de", 0.0) / m
-    Zde = -qS * d.get("CL_de", 0.0) / m
-    Mde = qS * c * d.get("Cm_de", 0.0) / Iyy
+    assumptions = [] if "CTx_u" in d else ["thrust independent of speed (no CTx_u given)"]
+    k = lon_derivatives(d, fc.mass, U, fc.qbar * ac.S, ac.cbar, Iyy, fc.mach, fc.weight, fc.gamma0)
+    Xu, Xa, Xq, Zu, Za, Zad, Zq = (float(k[n]) for n in ("Xu", "Xa", "Xq", "Zu", "Za", "Zad", "Zq"))
+    Mu, Ma, Mad, Mq, Xde, Zde, Mde = (float(k[n]) for n in ("Mu", "Ma", "Mad", "Mq", "Xde", "Zde", "Mde"))
     E = np.array([[1, 0, 0, 0], [0, U - Zad, 0, 0], [0, -Mad, 1, 0], [0, 0, 0, 1.0]])
     A = np.array(
         [
@@ -340,25 +379,7 @@ def _lat_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     assert ac.b is not None
     m, U, qS, b = fc.mass, fc.V, fc.qbar * ac.S, ac.b
     inertia = _require(fc, ac, "the lateral aero set").rotated(fc.alpha0, "stability")
-    Y = (
-        qS * d["CY_beta"] / (m * U),
-        qS * b * d["CY_p"] / (2 * m * U),
-        qS * b * d["CY_r"] / (2 * m * U),
-        qS * d.get("CY_da", 0.0) / m,
-        qS * d.get("CY_dr", 0.0) / m,
-    )
-
-    def moment(prefix: str, I: float) -> tuple[float, ...]:
-        return (
-            qS * b * d[f"{prefix}_beta"] / I,
-            qS * b * b * d[f"{prefix}_p"] / (2 * I * U),
-            qS * b * b * d[f"{prefix}_r"] / (2 * I * U),
-            qS * b * d.get(f"{prefix}_da", 0.0) / I,
-            qS * b * d.get(f"{prefix}_dr", 0.0) / I,
-        )
-
-    L = moment("Cl", inertia.Ixx)
-    N = moment("Cn", inertia.Izz)
+    Y, L, N = lat_derivatives(d, m, U, qS, b, inertia.Ixx, inertia.Izz)
     A, B = _lat_equations(fc, U, 0.0, fc.gamma0, Y, L, N, inertia)
     A, B = _to_canonical_lat(fc, A, B, "stability")
     notes: tuple[str, ...] = ()

@@ -1,6 +1,7 @@
-"""Stacked linear models of sweep points: the formulas of ``linear_model._lon_aero`` and
-``_lat_aero`` written over arrays, giving ``A[N, 4, 4]`` and ``B[N, 4, m]`` in the canonical
-states (tested against the per-condition models)."""
+"""Stacked linear models of sweep points: ``A[N, 4, 4]`` and ``B[N, 4, m]`` in the canonical
+states, from the dimensional derivatives of ``linear_model.lon_derivatives`` and
+``lat_derivatives`` evaluated over arrays (the same formulas as a single condition's model;
+tested against the per-condition models)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .aircraft import Aircraft
+from .linear_model import lat_derivatives, lon_derivatives
 from .sweep import Points
 from .units import G0
 
@@ -36,32 +38,11 @@ def _solve_lower(E_diag: np.ndarray, E_off: np.ndarray, A: np.ndarray, B: np.nda
 def longitudinal(ac: Aircraft, P: Points) -> StackedModel:
     d, n = P.aero, P.size
     assert ac.cbar is not None
-    m, U, qS, c = P.mass, P.V, P.qbar * ac.S, ac.cbar
-    Iyy = P.inertia["Iyy"]
-    CL1, CD1 = d["CL"], d["CD"]
-    CLu = d["CL_u"] if "CL_u" in d else P.mach * d.get("CL_M", 0.0)
-    CDu = d["CD_u"] if "CD_u" in d else P.mach * d.get("CD_M", 0.0)
-    Cmu = d["Cm_u"] if "Cm_u" in d else P.mach * d.get("Cm_M", 0.0)
-    Xu = -qS * (CDu + 2 * CD1) / (m * U)
-    if "CTx_u" in d:
-        CTx1 = CD1 + P.weight * np.sin(P.gamma0) / qS
-        Xu = Xu + qS * (d["CTx_u"] + 2 * CTx1) / (m * U)
-    Mu = qS * c * Cmu / (Iyy * U)
-    if "CmT_u" in d:
-        Mu = Mu + qS * c * d["CmT_u"] / (Iyy * U)
-    Xa = -qS * (d["CD_alpha"] - CL1) / m
-    Zu = -qS * (CLu + 2 * CL1) / (m * U)
-    Za = -qS * (d["CL_alpha"] + CD1) / m
-    Zad = -qS * c * d["CL_alphadot"] / (2 * m * U)
-    Zq = -qS * c * d["CL_q"] / (2 * m * U)
-    Ma = qS * c * d["Cm_alpha"] / Iyy
-    Mad = qS * c * c * d["Cm_alphadot"] / (2 * Iyy * U)
-    Mq = qS * c * c * d["Cm_q"] / (2 * Iyy * U)
+    U = P.V
+    k = lon_derivatives(d, P.mass, U, P.qbar * ac.S, ac.cbar, P.inertia["Iyy"], P.mach, P.weight, P.gamma0)
     zero = np.zeros(n)
-    Xq = -qS * c * d.get("CD_q", zero) / (2 * m * U)
-    Xde = -qS * d.get("CD_de", zero) / m
-    Zde = -qS * d.get("CL_de", zero) / m
-    Mde = qS * c * d.get("Cm_de", zero) / Iyy
+    Xu, Xa, Xq, Zu, Za, Zad, Zq = (k[name] + zero for name in ("Xu", "Xa", "Xq", "Zu", "Za", "Zad", "Zq"))
+    Mu, Ma, Mad, Mq, Xde, Zde, Mde = (k[name] + zero for name in ("Mu", "Ma", "Mad", "Mq", "Xde", "Zde", "Mde"))
     th1 = P.gamma0
     A = np.zeros((n, 4, 4))
     A[:, 0] = np.stack([Xu, Xa, Xq, np.full(n, -G0 * np.cos(th1))], axis=1)
@@ -74,30 +55,14 @@ def longitudinal(ac: Aircraft, P: Points) -> StackedModel:
     return StackedModel("longitudinal", A, B, U, P.alpha0, derivs)
 
 
-def _moments(d: dict[str, np.ndarray], prefix: str, qSb: np.ndarray, b: float, U: np.ndarray, I: np.ndarray):
-    z = np.zeros_like(U)
-    return (
-        qSb * d[f"{prefix}_beta"] / I,
-        qSb * b * d[f"{prefix}_p"] / (2 * I * U),
-        qSb * b * d[f"{prefix}_r"] / (2 * I * U),
-        qSb * d.get(f"{prefix}_da", z) / I,
-        qSb * d.get(f"{prefix}_dr", z) / I,
-    )
-
-
 def lateral(ac: Aircraft, P: Points) -> StackedModel:
     d, n = P.aero, P.size
     assert ac.b is not None
     m, U, qS, b = P.mass, P.V, P.qbar * ac.S, ac.b
     zero = np.zeros(n)
-    Yv = qS * d["CY_beta"] / (m * U)
-    Yp = qS * b * d["CY_p"] / (2 * m * U)
-    Yr = qS * b * d["CY_r"] / (2 * m * U)
-    Yda = qS * d.get("CY_da", zero) / m
-    Ydr = qS * d.get("CY_dr", zero) / m
     i = P.inertia
-    L = _moments(d, "Cl", qS * b, b, U, i["Ixx"])
-    N = _moments(d, "Cn", qS * b, b, U, i["Izz"])
+    Y, L, N = (tuple(x + zero for x in row) for row in lat_derivatives(d, m, U, qS, b, i["Ixx"], i["Izz"]))
+    Yv, Yp, Yr, Yda, Ydr = Y
     th0 = P.gamma0
     A: np.ndarray = np.zeros((n, 4, 4))
     A[:, 0] = np.stack([Yv, Yp / U, (Yr - U) / U, G0 * np.cos(th0) / U], axis=1)
