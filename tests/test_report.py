@@ -4,6 +4,7 @@ catalogue's numbers, hostile text is escaped, and a missing PDF engine fails lou
 from __future__ import annotations
 
 import builtins
+import json
 import math
 import os
 import shutil
@@ -285,6 +286,26 @@ def test_handout_is_at_most_two_pages(nt33, tmp_path):
     assert len(reader.pages) <= 2
     text = reader.pages[0].extract_text()
     assert "Five worst findings" in text and "Compliance matrix" in text
+
+
+def test_handout_of_an_augmented_aircraft_shows_its_loops(tmp_path):
+    """The yaw damper's handout: the loop, its Level-1 gains and the findings it changes,
+    with the numbers of the results document."""
+    pypdf = pytest.importorskip("pypdf")
+    doc_path = tmp_path / "yd.json"
+    assert main(["check", "boeing-747-yaw-damper", "--json", str(doc_path)]) == 0
+    cond = json.loads(doc_path.read_text())["conditions"][0]
+    assert main(["report", "boeing-747-yaw-damper", "--out", str(tmp_path), "--format", "html", "--handout", "-q"]) == 0
+    reader = pypdf.PdfReader(str(tmp_path / "boeing-747-yaw-damper-handout.pdf"))
+    assert len(reader.pages) <= 2
+    text = " ".join(p.extract_text() for p in reader.pages)
+    assert "Stability augmentation" in text and "yaw damper" in text
+    lo, hi = cond["sas"][0]["study"]["ranges"]["1"][0]
+    assert f"{lo:.4g} to {hi:.4g}" in text
+    bare = {f["requirement"]: f for f in cond["bare_findings"]}["MIL-F-8785C 3.3.1.1"]
+    aug = {f["requirement"]: f for f in cond["findings"]}["MIL-F-8785C 3.3.1.1"]
+    assert (bare["level"], aug["level"]) == (3, 1)
+    assert f"{bare['value']:.4g}" in text and f"{aug['value']:.4g}" in text
 
 
 def test_missing_weasyprint_is_a_clear_error_and_keeps_the_html(tmp_path, monkeypatch, capsys):
