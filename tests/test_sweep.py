@@ -461,3 +461,27 @@ def test_report_loads_in_chromium(tmp_path, capsys):
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=120, env={**os.environ, "HOME": str(tmp_path)})
     assert [ln for ln in run.stderr.splitlines() if ":CONSOLE" in ln] == []
     assert run.stdout.count("<svg") >= 2 and "Level maps" in run.stdout
+
+
+def test_augmented_condition_needs_bare(tmp_path, capsys):
+    """The batched models have no loop states: a condition with sas loops is refused (one
+    line, exit 2, nothing written) unless --bare asks for the airframe with the loops open,
+    which then grades as check's bare findings do (Dutch roll Level 3, not the augmented 1)."""
+    out = tmp_path / "o.json"
+    args = ["sweep", "boeing-747-yaw-damper", "--condition", "cruise-40kft", "--vary", "speed=700ft/s:800ft/s:3",
+            "--json", str(out), "--quiet"]
+    rc, _o, err = _run(args, capsys)
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert rc == 2 and len(lines) == 1 and "Traceback" not in err
+    assert "key 'sas'" in lines[0] and "yaw damper" in lines[0] and "--bare" in lines[0]
+    assert not out.exists()
+    rc, _o, err = _run([*args, "--bare"], capsys)
+    assert rc == 0, err
+    doc = json.loads(out.read_text())
+    assert "bare airframe: the condition's loops (yaw damper) are open" in doc["assumptions"]
+    check = tmp_path / "check.json"
+    assert main(["check", "boeing-747-yaw-damper", "--json", str(check)]) == 0
+    cond = json.loads(check.read_text())["conditions"][0]
+    bare = {f["requirement"]: f for f in cond["bare_findings"]}["MIL-F-8785C 3.3.1.1"]
+    swept = next(r for r in doc["requirements"] if r["requirement"] == "MIL-F-8785C 3.3.1.1")
+    assert bare["level"] == 3 and swept["worst"]["level"] == 3

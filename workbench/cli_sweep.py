@@ -75,9 +75,10 @@ def _summary(doc: dict) -> list[str]:
 @click.option("--report", "report_dir", help="Write the HTML envelope report into this folder.")
 @click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True, help="Processes.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@click.option("--bare", is_flag=True, help="Sweep the bare airframe of a condition that closes sas loops.")
 @_catalogue_option
 def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: str | None, json_out: str | None,
-              table_out: str | None, report_dir: str | None, workers: int, quiet: bool,
+              table_out: str | None, report_dir: str | None, workers: int, quiet: bool, bare: bool,
               catalogue_dir: str | None) -> None:
     """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -91,7 +92,7 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
         _out_file(path, option)
     _out_file(report_dir, "--report", folder=True)
     ac = resolve_aircraft(aircraft)
-    fc = sweep_condition(ac, condition)
+    fc = sweep_condition(ac, condition, bare)
     catalogue = _catalogue(catalogue_dir)
     records, skipped = swept_records(catalogue, ac.basis)
     job = SweepJob(ac, fc, grid, ref, tuple(records))

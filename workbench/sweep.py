@@ -42,6 +42,8 @@ A ``state_space`` block cannot be re-scaled and is refused with the reason.
 
 from __future__ import annotations
 
+import dataclasses
+
 import math
 from dataclasses import dataclass, field
 
@@ -143,10 +145,26 @@ def make_grid(varies: list[Vary]) -> Grid:
     return grid
 
 
-def sweep_condition(ac: Aircraft, cid: str) -> FlightCondition:
+def sweep_condition(ac: Aircraft, cid: str, bare: bool = False) -> FlightCondition:
     """The condition ``cid`` of ``ac`` in the non-dimensional form a sweep re-scales
-    (dimensional derivatives converted at the condition, ``workbench.nondimensional``)."""
+    (dimensional derivatives converted at the condition, ``workbench.nondimensional``).
+
+    The batched models have no loop states, so a condition with ``sas`` loops is refused
+    unless ``bare`` asks for the airframe with its loops open (said in the assumptions)."""
     fc = ac.condition(cid)
+    if fc.sas:
+        names = ", ".join(lp.name for lp in fc.sas)
+        if not bare:
+            raise InputError(
+                f"condition {cid!r} closes feedback loops ({names}); a sweep evaluates the airframe without them: "
+                "give --bare to sweep the bare airframe, or use `workbench check` / `workbench gain` for the "
+                "augmented aircraft",
+                file=ac.path or ac.id,
+                key="sas",
+            )
+        fc = dataclasses.replace(
+            fc, sas=None, derivation=(*fc.derivation, f"bare airframe: the condition's loops ({names}) are open")
+        )
     if fc.aero is None and fc.state_space is not None:
         alt = [c.id for c in ac.conditions if c.aero is not None or c.dimensional is not None]
         hint = f"; conditions of this file with derivatives: {', '.join(alt)}" if alt else ""
