@@ -43,7 +43,6 @@ A ``state_space`` block cannot be re-scaled and is refused with the reason.
 from __future__ import annotations
 
 import dataclasses
-
 import math
 from dataclasses import dataclass, field
 
