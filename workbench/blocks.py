@@ -30,7 +30,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, mo
 from .units import UnitParseError, to_internal
 
 __all__ = [
-    "NonlinearRoll", "Controls", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits",
+    "NonlinearRoll", "Controls", "Throttle", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits",
     "BLOCKS", "merge",
 ]
 
@@ -54,6 +54,7 @@ PosAngle = Annotated[float, _q("deg", "rad", positive=True)]
 PosRate = Annotated[float, _q("deg/s", "rad/s", positive=True)]
 PosTime = Annotated[float, _q("s", positive=True)]
 PosForcePerRad = Annotated[float, _q("lbf/deg", "lbf/rad", positive=True)]
+PosThrustPerRad = Annotated[float, _q("lbf/rad", positive=True)]  # a plain number is lbf/rad
 PerRad = Annotated[float, _q("1/rad")]
 PosArea = Annotated[float, _q("ft**2", positive=True)]
 PosLength = Annotated[float, _q("ft", positive=True)]
@@ -116,11 +117,27 @@ class Surface(_Strict):
         return self.max
 
 
+class Throttle(_Strict):
+    """The throttle of a derivative-form model, for autothrottle loops (``surface: throttle``).
+
+    ``thrust_per_rad`` is K_T, the thrust change per rad of throttle from the condition's
+    setting (lbf/rad); ``spool_up`` the engine's first-order time constant (the engine is
+    K_T c/(s + c), c = 1/spool_up); ``thrust_line_z`` the distance of the thrust line from the
+    c.g. along the body z axis, **positive below the c.g.** (a thrust increase pitches the nose
+    up: M_T = z_T/I_yy). The thrust line is taken along the stability x axis (the trim
+    velocity): X_T = 1/m, Z_T = 0 (Roskam Part II eqn 11.21's substitution)."""
+
+    thrust_per_rad: PosThrustPerRad  # lbf per rad of throttle
+    spool_up: PosTime  # s
+    thrust_line_z: Length  # ft, + below the c.g.
+
+
 class Controls(_Strict):
     controller: Literal["wheel", "centerstick", "sidestick"] | None = None
     elevator: Surface | None = None
     aileron: Surface | None = None
     rudder: Surface | None = None
+    throttle: Throttle | None = None
 
 
 class Engine(_Strict):

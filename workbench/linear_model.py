@@ -19,6 +19,7 @@ low (aircraft-data.md, section 2).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -33,6 +34,7 @@ from .units import G0
 
 __all__ = [
     "LinearModel",
+    "ThrustInput",
     "acceleration_derivatives",
     "lon_derivatives",
     "lat_derivatives",
@@ -66,6 +68,22 @@ OUTPUT_UNITS = {
 
 
 @dataclass(frozen=True)
+class ThrustInput:
+    """Thrust as an input of the longitudinal model: ``b`` is the column of x' per lbf of
+    thrust change (X_T = 1/m along the stability x axis, Z_T = 0, M_T = z_T/I_yy, through
+    the model's mass matrix); the engine is K_T c/(s + c) from throttle rad to lbf."""
+
+    b: np.ndarray  # per lbf, in the model's states
+    thrust_per_rad: float  # K_T, lbf/rad
+    spool_up: float  # s (c = 1/spool_up)
+    note: str
+
+    def engine_tf(self) -> control.TransferFunction:
+        c = 1.0 / self.spool_up
+        return control.tf([self.thrust_per_rad * c], [1.0, c])
+
+
+@dataclass(frozen=True)
 class LinearModel:
     """x' = A x + B u in canonical states; ``extra_states`` follow the canonical ones."""
 
@@ -89,6 +107,9 @@ class LinearModel:
     # states of closed feedback loops (filters, actuators: sas.py); mode identification
     # gives the airframe as many roots as it has canonical states and the rest to these
     loop_states: tuple[str, ...] = ()
+    # the thrust input of a derivative-form model with a ``controls.throttle`` block: not a
+    # pilot input (``inputs``), only autothrottle loops (sas.py) drive it
+    thrust: ThrustInput | None = None
 
     @property
     def theta0(self) -> float:
@@ -211,6 +232,27 @@ def lat_derivatives(d: dict, m: Any, U: Any, qS: Any, b: float, Ixx: Any, Izz: A
     return Y, moment("Cl", Ixx), moment("Cn", Izz)
 
 
+def _thrust_input(ac: Aircraft, fc: FlightCondition, E: np.ndarray, s: float, c: float) -> ThrustInput | None:
+    """The thrust column (per lbf) of a derivative-form model whose condition has a
+    ``controls.throttle`` block; ``E`` is the model's mass matrix, (c, s) = (cos, sin) of the
+    angle from the derivative x axis to the stability x axis (the thrust line)."""
+    th = fc.controls.throttle if fc.controls is not None else None
+    if th is None:
+        return None
+    Iyy = _require(fc, ac, "the throttle's pitching moment M_T = z_T/I_yy").Iyy
+    raw = np.array([c / fc.mass, s / fc.mass, th.thrust_line_z / Iyy, 0.0])
+    note = (
+        f"throttle: thrust along the stability x axis (X_T = 1/m, Z_T = 0), M_T = z_T/I_yy with "
+        f"z_T = {th.thrust_line_z:.4g} ft (+ below the c.g.); engine K_T c/(s + c), K_T = "
+        f"{th.thrust_per_rad:.6g} lbf/rad, spool-up {th.spool_up:.4g} s"
+    )
+    try:
+        b = np.linalg.solve(E, raw)
+    except np.linalg.LinAlgError:
+        raise ModelError("the equations of motion are singular; check the derivatives") from None
+    return ThrustInput(b, th.thrust_per_rad, th.spool_up, note)
+
+
 def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     d = fc.aero or {}
     assert ac.cbar is not None
@@ -232,9 +274,11 @@ def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     )
     B = np.array([[Xde], [Zde], [Mde], [0.0]])
     A, B = _solve(E, A, B)
+    thrust = _thrust_input(ac, fc, E, 0.0, 1.0)
     derivs = {"Za": Za, "Zq": Zq, "Zde": Zde, "Ma": Ma, "Mq": Mq, "Mde": Mde}
     return LinearModel(
-        "longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions), derivs
+        "longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions), derivs,
+        thrust=thrust,
     )
 
 
@@ -295,6 +339,7 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     )
     B = np.array([[d.get("X_de", 0.0)], [d.get("Z_de", 0.0)], [d.get("M_de", 0.0)], [0.0]])
     A, B = _solve(E, A, B)
+    thrust = _thrust_input(ac, fc, E, W0 / V, U0 / V)  # the stability x axis in the derivative axes
     # [u, w, q, theta] -> [V, alpha, q, theta]: dV = (U0 u + W0 w)/V, dalpha = (U0 w - W0 u)/V^2
     T = np.array([[U0 / V, W0 / V, 0, 0], [-W0 / V**2, U0 / V**2, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]])
     # normal force (along the stability z axis, z_s = (-s, 0, c) in body axes) and moment per
@@ -321,6 +366,7 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
         f"dimensional/{axes}",
         tuple(assumptions),
         derivs,
+        thrust=None if thrust is None else dataclasses.replace(thrust, b=T @ thrust.b),
     )
 
 

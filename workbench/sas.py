@@ -87,7 +87,7 @@ INPUT_AXIS = {
     **dict.fromkeys(("u", "alpha", "q", "theta", "nz", "h"), "longitudinal"),
     **dict.fromkeys(("beta", "p", "r", "phi"), "lateral"),
 }
-SURFACE_AXIS = {"elevator": "longitudinal", "aileron": "lateral", "rudder": "lateral"}
+SURFACE_AXIS = {"elevator": "longitudinal", "aileron": "lateral", "rudder": "lateral", "throttle": "longitudinal"}
 #: the unit of ``gain`` (surface rad per unit of the input), pint-readable
 GAIN_UNITS = {
     "u": "rad/(ft/s)",
@@ -124,7 +124,7 @@ class Loop(BaseModel):
 
     name: str
     input: Literal["u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi"]
-    surface: Literal["elevator", "aileron", "rudder"]
+    surface: Literal["elevator", "aileron", "rudder", "throttle"]
     gain: Any
     washout: PosTime | None = None
     actuator: Any = None
@@ -251,15 +251,39 @@ def _airframe(model: LinearModel, signals: list[str]) -> control.StateSpace:
     )
 
 
+def _with_engine(model: LinearModel, loops: list[Loop]) -> tuple[LinearModel, list[Any]]:
+    """A derivative-form model driven by a throttle loop gets its thrust input (lbf) and the
+    engine K_T c/(s + c) from the throttle (rad) to it; a state space with a ``throttle``
+    input column is driven there directly (its own engine model, no engine element added)."""
+    if not any(lp.surface == "throttle" for lp in loops) or "throttle" in model.inputs:
+        return model, []
+    if model.thrust is None:
+        raise ValueError(
+            "a loop drives the throttle but the model has no thrust input: give controls.throttle "
+            "(thrust_per_rad, spool_up, thrust_line_z), or a state space with a throttle input"
+        )
+    import dataclasses
+
+    plant = dataclasses.replace(
+        model, B=np.column_stack([model.B, model.thrust.b]), inputs=(*model.inputs, "thrust")
+    )
+    engine = _named_ss(model.thrust.engine_tf(), "throttle", "thrust", "engine: spool-up", "engine")
+    terms = [f"a{k}" for k, lp in enumerate(loops) if lp.surface == "throttle"]
+    return plant, [engine, control.summing_junction(inputs=terms, output="throttle", name="sum_throttle")]
+
+
 def open_loop(model: LinearModel, loops: list[Loop]) -> control.StateSpace:
     """The airframe with every loop's filter and actuator, the feedback paths open.
 
     Inputs: the pilot's surface commands ``pilot_<surface>`` (one per model input), then
     ``u<k>``, the command of loop k before its actuator. Outputs: ``y<k>``, the filtered
-    measurement H_k(s)·input_k. Closing loop k is ``u<k> = gain_k · y<k>``.
+    measurement H_k(s)·input_k. Closing loop k is ``u<k> = gain_k · y<k>``. A throttle loop
+    of a derivative-form model drives the engine and the thrust input (:func:`_with_engine`);
+    the pilot has no throttle input there (the throttle is fixed but for the loops).
     """
     signals: list[str] = sorted({str(lp.input) for lp in loops})
-    systems: list[Any] = [_airframe(model, signals)]
+    plant, engine = _with_engine(model, loops)
+    systems: list[Any] = [_airframe(plant, signals)]
     for k, lp in enumerate(loops):
         systems.append(_named_ss(element_tf(lp), f"y_{lp.input}", f"y{k}", f"{lp.name}: filter", f"H{k}"))
         act = control.tf([lp.actuator], [1.0, lp.actuator]) if lp.actuator else control.tf([1.0], [1.0])
@@ -267,6 +291,7 @@ def open_loop(model: LinearModel, loops: list[Loop]) -> control.StateSpace:
     for surface in model.inputs:
         terms = [f"pilot_{surface}", *(f"a{k}" for k, lp in enumerate(loops) if lp.surface == surface)]
         systems.append(control.summing_junction(inputs=terms, output=surface, name=f"sum_{surface}"))
+    systems.extend(engine)
     inputs = [f"pilot_{s}" for s in model.inputs] + [f"u{k}" for k in range(len(loops))]
     return control.interconnect(systems, inplist=inputs, outlist=[f"y{k}" for k in range(len(loops))])
 
@@ -354,6 +379,7 @@ def close(model: LinearModel, loops: list[Loop], gains: list[float] | None = Non
 
     names = _state_names(model, sys)
     note = "; ".join(_describe(lp, gi) for lp, gi in zip(loops, g))
+    thrust = (model.thrust.note,) if model.thrust is not None and any(lp.surface == "throttle" for lp in loops) else ()
     closed = LinearModel(
         model.axis,
         Acl,
@@ -364,7 +390,7 @@ def close(model: LinearModel, loops: list[Loop], gains: list[float] | None = Non
         model.alpha0,
         model.gamma0,
         model.source,
-        (*model.assumptions, f"augmented: {note}"),
+        (*model.assumptions, f"augmented: {note}", *thrust),
         model.derivatives,
         model.foreign_states,
         names[len(model.states) :],
