@@ -36,6 +36,21 @@ conditions:
     weight: 564000 lbf
     inertia: {axes: body, Ixx: 13.7e+6, Iyy: 30.5e+6, Izz: 43.1e+6, Ixz: 0.83e+6}
     trim: {alpha: 8.5 deg, gamma: 0 deg}
+    # Autothrottle of Roskam Part II 11.5.3 (Figs 11.39-11.41, eqn 11.21; seed-methods VC-05):
+    # W 564,000 lb as here; K_T = (198,000 - 80,571)/0.5 = 234,858 lbf/rad; engine spool-up
+    # 5 s; thrust line 6.4 ft below the c.g.; throttle servo 20/(s + 20); speed sensor 1/(s + 1);
+    # Ku = 0.02 rad/(ft/s) in the book's negative-feedback sense, so gain -0.02 here.
+    # The book's u/dT numerator (0.0033/228.5 per lbf) is 3.95x below X_T = 1/m, which this
+    # model uses: the loop is hotter here than in the book (README, tests/test_autothrottle.py).
+    controls:
+      throttle: {thrust_per_rad: 234858 lbf/rad, spool_up: 5 s, thrust_line_z: 6.4 ft}
+    sas:
+      - name: autothrottle
+        input: u
+        surface: throttle
+        gain: -0.02 rad/(ft/s)
+        actuator: 20 1/s     # throttle servo
+        sensor: 1 s          # airspeed sensor lag
     aero:
       CL: 1.76             # C_L1
       CD: 0.2630           # C_D1 (= C_Tx1 in level flight)
