@@ -36,6 +36,7 @@ __all__ = [
     "pole_map",
     "root_locus_chart",
     "bode_chart",
+    "step_chart",
 ]
 
 LEVEL_COLOURS = {1: "#cfe8cf", 2: "#fff3b0", 3: "#ffd8a8", None: "#f4c7c3"}
@@ -468,4 +469,29 @@ def bode_chart(loop: dict[str, Any], title: str) -> Figure:
     ap.legend(loc="best", fontsize=7)
     for a in (am, ap):
         a.grid(True, color="#eee", lw=0.5, which="both")
+    return fig
+
+
+def step_chart(loop: dict[str, Any], title: str) -> Figure:
+    """The loop's closed-loop unit-step response with its steady-state value (final-value
+    theorem), the 2 % settling band and the settling time marked."""
+    st = loop["step"]
+    unit = st["response"]["unit"]
+    t, y = st["time"]["value"], st["response"]["value"]
+    yss = st["steady_state_value"]["value"]
+    fig, ax = plt.subplots(figsize=(5.6, 3.4))
+    ax.plot(t, y, color="#1f3a93", lw=1.6, label=f"{st['output']} after a unit step of its reference (1 {unit})")
+    ax.axhline(1.0, color="#999", lw=0.8, ls=":", label=f"reference 1 {unit}")
+    ax.axhline(yss, color="#c0392b", lw=1.0, ls="--", label=f"steady state {yss:.4g} {unit} (final-value theorem)")
+    band = 0.02 * abs(yss)
+    ax.axhspan(yss - band, yss + band, color="#c0392b", alpha=0.08, lw=0)
+    ts = st["settling_time"]["value"]
+    if ts is not None:
+        ax.axvline(ts, color="#1a7f37", lw=0.8, ls=":", label=f"settling time (2 %) {ts:.3g} s")
+    ax.set_xlabel("time  [s]")
+    ax.set_ylabel(f"{st['output']}  [{unit}]")
+    ax.set_title(title)
+    ax.set_xlim(0, t[-1])
+    ax.grid(True, color="#ddd", lw=0.5)
+    ax.legend(loc="best", fontsize=7)
     return fig

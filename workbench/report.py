@@ -321,6 +321,17 @@ def _sas_charts(cond: dict, png: bool = False) -> list[Chart]:
                 png,
             )
         )
+        if lp.get("step", {}).get("evaluated"):
+            out.append(
+                _chart(
+                    f"Step response: {lp['name']}",
+                    charts.step_chart(lp, f"Closed-loop step response of the {lp['name']}"),
+                    f"{lp['input']} after a unit step of its reference, injected at the loop's summing point "
+                    "(surface = gain·(H·y − y_ref)), the other loops closed (control.step_response); dashed: the "
+                    "steady state by the final-value theorem, shaded ±2 %.",
+                    png,
+                )
+            )
     return out
 
 

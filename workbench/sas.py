@@ -272,7 +272,7 @@ def _with_engine(model: LinearModel, loops: list[Loop]) -> tuple[LinearModel, li
     return plant, [engine, control.summing_junction(inputs=terms, output="throttle", name="sum_throttle")]
 
 
-def open_loop(model: LinearModel, loops: list[Loop]) -> control.StateSpace:
+def open_loop(model: LinearModel, loops: list[Loop], signals_out: tuple[str, ...] = ()) -> control.StateSpace:
     """The airframe with every loop's filter and actuator, the feedback paths open.
 
     Inputs: the pilot's surface commands ``pilot_<surface>`` (one per model input), then
@@ -280,6 +280,8 @@ def open_loop(model: LinearModel, loops: list[Loop]) -> control.StateSpace:
     measurement H_k(s)·input_k. Closing loop k is ``u<k> = gain_k · y<k>``. A throttle loop
     of a derivative-form model drives the engine and the thrust input (:func:`_with_engine`);
     the pilot has no throttle input there (the throttle is fixed but for the loops).
+    ``signals_out`` appends the raw airframe signals ``y_<signal>`` of those loop inputs as
+    outputs after the ``y<k>`` (for step responses; ``h`` gives its rate, V gamma).
     """
     signals: list[str] = sorted({str(lp.input) for lp in loops})
     plant, engine = _with_engine(model, loops)
@@ -293,7 +295,8 @@ def open_loop(model: LinearModel, loops: list[Loop]) -> control.StateSpace:
         systems.append(control.summing_junction(inputs=terms, output=surface, name=f"sum_{surface}"))
     systems.extend(engine)
     inputs = [f"pilot_{s}" for s in model.inputs] + [f"u{k}" for k in range(len(loops))]
-    return control.interconnect(systems, inplist=inputs, outlist=[f"y{k}" for k in range(len(loops))])
+    outputs = [f"y{k}" for k in range(len(loops))] + [f"y_{sig}" for sig in signals_out]
+    return control.interconnect(systems, inplist=inputs, outlist=outputs)
 
 
 def _state_names(model: LinearModel, sys: control.StateSpace) -> tuple[str, ...]:

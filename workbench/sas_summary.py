@@ -20,6 +20,7 @@ from .analysis import ConditionAnalysis
 from .catalogue import Catalogue
 from .gain_study import _loop_dict, _margins, gain_study
 from .sas import Loop, broken_loop, critical_sample_period, loop_margins
+from .step import step_summary
 from .transfer import _trim
 
 __all__ = ["loop_summaries", "governing_finding"]
@@ -116,6 +117,7 @@ def loop_summaries(
             },
             "study": _study(ca, loop, governing_finding(loop, findings), catalogue),
             "nominal_poles": {"value": _sorted_roots(np.linalg.eigvals(aug.model.A)), "unit": "1/s"},
+            "step": step_summary(model, axis_loops, axis_loops.index(loop)),
         }
         if aug.sample_period is not None:
             d["z_eigenvalues"] = [[z.real, z.imag] for z in sorted(aug.z_eigenvalues, key=lambda z: (z.real, z.imag))]
