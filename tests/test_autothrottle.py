@@ -256,3 +256,20 @@ def test_gain_unit_and_sign():
                         -math.radians(1) / 1.68781, rel_tol=1e-4)
     with pytest.raises(ValueError, match="one axis"):
         Loop(name="at", input="r", surface="throttle", gain=1)
+
+
+def test_state_space_throttle_column_is_driven_directly():
+    """A JSBSim state space has a throttle input (normalised, with its engine state rpm_0):
+    the loop drives that column, no engine element is added; roots = control.feedback."""
+    text = (Path(__file__).parent / "data" / "c172p-jsbsim.yaml").read_text()
+    text += "sas:\n  - {name: autothrottle, input: u, surface: throttle, gain: -0.01, actuator: 20 1/s, sensor: 1 s}\n"
+    ac = parse_aircraft(text, "c172p-at.yaml")
+    fc = ac.conditions[0]
+    ca = analyse_condition(ac, fc)
+    m = ca.bare_models["longitudinal"]
+    j = m.inputs.index("throttle")
+    plant = control.ss(m.A, m.B[:, [j]], np.eye(m.A.shape[0])[[m.states.index("u")]], [[0.0]])
+    want = control.poles(control.feedback((20 / (S + 20)) * plant, 0.01 / (S + 1)))
+    got = np.linalg.eigvals(ca.models["longitudinal"].A)
+    assert np.allclose(np.sort_complex(got), np.sort_complex(np.asarray(want)), atol=1e-8)
+    assert len(got) == m.A.shape[0] + 2  # sensor and servo states only: no engine element
