@@ -6,7 +6,7 @@ a condition (a condition's list replaces the aircraft's)::
     sas:
       - name: yaw damper
         input: r               # u, alpha, q, theta, nz, h, beta, p, r, phi
-        surface: rudder        # elevator, aileron or rudder
+        surface: rudder        # elevator, aileron, rudder or throttle (autothrottle: controls.throttle)
         gain: 1.0              # surface command = gain * H(s) * input (rad per input unit)
         washout: 3 s           # optional: H includes tau s/(tau s + 1)
         actuator: 10 1/s       # optional: a/(s + a) between the command and the surface
