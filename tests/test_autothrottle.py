@@ -273,3 +273,23 @@ def test_state_space_throttle_column_is_driven_directly():
     got = np.linalg.eigvals(ca.models["longitudinal"].A)
     assert np.allclose(np.sort_complex(got), np.sort_complex(np.asarray(want)), atol=1e-8)
     assert len(got) == m.A.shape[0] + 2  # sensor and servo states only: no engine element
+
+
+def test_gain_study_refuses_level_1_where_the_loop_is_unstable(tmp_path):
+    """MIL-F-8785C 3.2.1.2 grades the phugoid only; beyond the critical gain the real root
+    diverges, so those gains are `unstable`, not Level 1, and the Level-1 range stops at the
+    critical gain (to the study's 0.1 %)."""
+    import json
+
+    out = tmp_path / "g.json"
+    args = ["gain", "boeing-747-roskam", "--condition", "approach", "--loop", "autothrottle",
+            "--requirement", "MIL-F-8785C 3.2.1.2", "--json", str(out)]
+    assert main(args) == 0
+    doc = json.loads(out.read_text())
+    k_crit = doc["margins"]["critical_gain"]["value"]
+    (lo, hi), = doc["unstable"]
+    assert lo == -0.08 and hi == pytest.approx(k_crit, rel=2e-3)
+    level1 = doc["ranges"]["1"]
+    assert level1 and all(min(r) > k_crit for r in level1)  # every Level-1 gain is stable
+    assert min(min(r) for r in level1) == pytest.approx(k_crit, rel=2e-3)
+    assert all(s["level"] is None for s in doc["samples"] if s["unstable"])

@@ -56,6 +56,9 @@ def summary_lines(doc: dict) -> list[str]:
         lines.append(f"  Level {level}: {_runs(doc['ranges'][level])} {unit}")
     if doc["worse_than_level_3"]:
         lines.append(f"  worse than Level 3: {_runs(doc['worse_than_level_3'])} {unit}")
+    if doc["unstable"]:
+        runs = _runs(doc["unstable"])
+        lines.append(f"  closed loop unstable (a divergent root the open loop does not have): {runs} {unit}")
     lines.append(f"  smallest gain reaching Level 1: {_fmt(l1, unit) if l1 is not None else 'not reached'}")
     gm = m["gain_margin"]["value"]
     pm = m["phase_margin"]["value"]

@@ -27,22 +27,35 @@ from .evaluate import evaluate_record, record_metrics
 from .metrics import compute_metrics
 from .sas import Loop, broken_loop, loop_margins
 
-__all__ = ["gain_study", "level_at", "REL_TOL", "SAMPLES", "find_loop"]
+__all__ = ["gain_study", "level_at", "REL_TOL", "SAMPLES", "UNSTABLE", "find_loop"]
 
 REL_TOL = 1e-3
 SAMPLES = 61
 WORSE = 4  # worse than Level 3
+UNSTABLE = 5  # the loop adds a divergent closed-loop root, whatever the graded mode does
 NOT_EVALUATED = 0
+GROWTH_TOL = 1e-9  # 1/s: real parts above this count as divergent
+
+
+def _divergent(bl: Any, K: float) -> int:
+    return int(np.sum(bl.eigenvalues(K).real > GROWTH_TOL))
 
 
 @dataclass(frozen=True)
 class _Grader:
+    """Grades one gain. A gain at which the closed loop has more divergent roots than the
+    open loop (gain 0) is ``UNSTABLE`` before anything else: a requirement on one mode
+    (say phugoid damping) can be met while the loop drives another root unstable, and
+    such a gain is no Level-1 gain."""
+
     ac: Aircraft
     fc: FlightCondition
     loop: Loop
     rec: Record
     grading: str
     catalogue: Catalogue
+    bl: Any = None
+    open_divergent: int = 0
 
     def finding(self, gain: float) -> dict[str, Any]:
         from .results import context  # results imports this module's users; keep the import local
@@ -57,6 +70,8 @@ class _Grader:
         return evaluate_record(self.rec, self.grading, context(ca, metrics), document)
 
     def level(self, gain: float) -> int:
+        if self.bl is not None and _divergent(self.bl, gain) > self.open_divergent:
+            return UNSTABLE
         return level_at(self.finding(gain))
 
 
@@ -94,8 +109,8 @@ def _refine(grade: _Grader, a: float, la: int, b: float, lb: int, out: dict[floa
 
 def _intervals(points: list[tuple[float, int]]) -> dict[str, list[list[float]]]:
     """Maximal runs of equal Level, as [first, last] gains whose Level is that one."""
-    runs: dict[str, list[list[float]]] = {"1": [], "2": [], "3": [], "worse": [], "not_evaluated": []}
-    key = {1: "1", 2: "2", 3: "3", WORSE: "worse", NOT_EVALUATED: "not_evaluated"}
+    runs: dict[str, list[list[float]]] = {"1": [], "2": [], "3": [], "worse": [], "unstable": [], "not_evaluated": []}
+    key = {1: "1", 2: "2", 3: "3", WORSE: "worse", UNSTABLE: "unstable", NOT_EVALUATED: "not_evaluated"}
     start = 0
     for i in range(1, len(points) + 1):
         if i == len(points) or points[i][1] != points[start][1]:
@@ -104,10 +119,15 @@ def _intervals(points: list[tuple[float, int]]) -> dict[str, list[list[float]]]:
     return runs
 
 
-def _locus(ac: Aircraft, fc: FlightCondition, loop: Loop, gains: np.ndarray) -> dict[str, Any]:
+def _broken(ac: Aircraft, fc: FlightCondition, loop: Loop) -> Any:
+    """The loop broken at its surface command, the axis's other loops closed."""
     model = analyse_condition(ac, fc).bare_models[loop.axis]
     axis_loops = [lp for lp in fc.sas or () if lp.axis == loop.axis]
-    bl = broken_loop(model, axis_loops, axis_loops.index(loop))
+    return broken_loop(model, axis_loops, axis_loops.index(loop))
+
+
+def _locus(ac: Aircraft, fc: FlightCondition, loop: Loop, gains: np.ndarray) -> dict[str, Any]:
+    bl = _broken(ac, fc, loop)
     poles = []
     for K in gains:
         lam = sorted(bl.eigenvalues(float(K)), key=lambda z: (round(z.real, 9), round(z.imag, 9)))
@@ -159,7 +179,8 @@ def gain_study(
     """Sweep loop ``loop_name`` over ``gain_range`` and grade ``rec`` along it."""
     loop = find_loop(fc, loop_name, ac.path)
     lo, hi = gain_range or default_range(loop)
-    grade = _Grader(ac, fc, loop, rec, catalogue.grading(rec), catalogue)
+    bl = _broken(ac, fc, loop)
+    grade = _Grader(ac, fc, loop, rec, catalogue.grading(rec), catalogue, bl, _divergent(bl, 0.0))
     grid = np.linspace(lo, hi, SAMPLES)
     levels = {float(g): grade.level(float(g)) for g in grid}
     for a, b in zip(grid[:-1], grid[1:]):
@@ -186,11 +207,13 @@ def gain_study(
         },
         "ranges": {k: v for k, v in ranges.items() if k in ("1", "2", "3")},
         "worse_than_level_3": ranges["worse"],
+        "unstable": ranges["unstable"],  # gains at which the loop adds a divergent root (graded as no Level)
         "not_evaluated": ranges["not_evaluated"],
         "level1_min_gain": _level1_min(ranges["1"], loop),
         "boundaries": _boundaries(points, loop),
         "samples": [
-            {"gain": g, "level": (None if lv in (WORSE, NOT_EVALUATED) else lv), "graded": lv != NOT_EVALUATED}
+            {"gain": g, "level": (None if lv in (WORSE, UNSTABLE, NOT_EVALUATED) else lv),
+             "graded": lv != NOT_EVALUATED, "unstable": lv == UNSTABLE}
             for g, lv in points
         ],
         **_locus(ac, fc, loop, grid),
@@ -222,7 +245,7 @@ def _boundaries(points: list[tuple[float, int]], loop: Loop) -> list[dict[str, A
 
 
 def _lv(level: int) -> int | str:
-    return {WORSE: "worse than 3", NOT_EVALUATED: "not evaluated"}.get(level, level)
+    return {WORSE: "worse than 3", UNSTABLE: "unstable", NOT_EVALUATED: "not evaluated"}.get(level, level)
 
 
 def _loop_dict(loop: Loop) -> dict[str, Any]:

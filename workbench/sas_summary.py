@@ -81,7 +81,8 @@ def _study(ca: ConditionAnalysis, loop: Loop, finding: dict[str, Any] | None, ca
         return None
     rec = catalogue.record(finding["requirement"])
     study = gain_study(ca.aircraft, ca.condition, loop.name, rec, catalogue)
-    keep = ("requirement", "metric", "range", "ranges", "worse_than_level_3", "level1_min_gain", "boundaries", "gain")
+    keep = ("requirement", "metric", "range", "ranges", "worse_than_level_3", "unstable", "level1_min_gain",
+            "boundaries", "gain")
     out = {k: study[k] for k in keep if k in study}
     out["poles"] = study["poles"]
     out["limits"] = finding.get("limits", {})
