@@ -293,3 +293,25 @@ def test_gain_study_refuses_level_1_where_the_loop_is_unstable(tmp_path):
     assert level1 and all(min(r) > k_crit for r in level1)  # every Level-1 gain is stable
     assert min(min(r) for r in level1) == pytest.approx(k_crit, rel=2e-3)
     assert all(s["level"] is None for s in doc["samples"] if s["unstable"])
+
+
+def test_numerator_criteria_are_not_evaluated_with_loops_closed(tmp_path):
+    """The closed-loop theta/delta_e carries the loop's zeros (one sits on the throttle servo's
+    pole at -20 1/s): its 'faster real zero' would grade omega_sp T_theta2 at 0.038 (Level 3).
+    With loops on the axis the criterion is not evaluated, with the reason; bare it is graded."""
+    import json
+
+    from workbench.transfer import transfer_function
+
+    ac = load_aircraft(FILE)
+    ca = analyse_condition(ac, ac.condition("approach"))
+    zeros = transfer_function(ca.models["longitudinal"], "elevator", "theta").zeros
+    assert min(abs(z + 20.0) for z in zeros) < 1e-3
+    out = tmp_path / "rk.json"
+    assert main(["check", "boeing-747-roskam", "--json", str(out)]) == 0
+    cond = next(c for c in json.loads(out.read_text())["conditions"] if c["id"] == "approach")
+    rid = "MIL-STD-1797A 4.2.1.2 (omega_sp T_theta2)"
+    aug = next(f for f in cond["findings"] if f["requirement"] == rid)
+    bare = next(f for f in cond["bare_findings"] if f["requirement"] == rid)
+    assert aug["status"] == "not-evaluated" and "equivalent-system fit" in aug["reason"]
+    assert bare["status"] == "pass" and bare["level"] == 1

@@ -199,8 +199,20 @@ def speed_divergence_t2(ca: ConditionAnalysis) -> float:
     return math.log(2) / max(reals) if reals else math.inf
 
 
+def _airframe_numerator(ca: ConditionAnalysis, axis: str, what: str) -> None:
+    """Numerator criteria need the airframe's zeros: with loops closed on the axis the
+    closed-loop numerator also carries the loops' own zeros (their filter, servo and engine
+    poles, and the zeros of other inputs' loops), which no rule here tells apart."""
+    if axis in ca.augmented:
+        raise _MissingError(
+            f"{what} of an augmented aircraft needs a low-order equivalent-system fit (MIL-STD-1797A), "
+            "not computed by this version: the closed-loop numerator carries the loops' zeros"
+        )
+
+
 def wsp_ttheta2(ca: ConditionAnalysis) -> float:
     """omega_sp * T_theta2, with 1/T_theta2 the faster real zero of theta/delta_e."""
+    _airframe_numerator(ca, "longitudinal", "omega_sp T_theta2")
     sp = _oscillatory(ca, "short_period")
     tf = transfer_function(ca.models["longitudinal"], "elevator", "theta")
     zeros = sorted(-z.real for z in tf.zeros if abs(z.imag) <= 1e-9 * max(1.0, abs(z)) and z.real < 0)
@@ -211,6 +223,7 @@ def wsp_ttheta2(ca: ConditionAnalysis) -> float:
 
 
 def wphi_wd(ca: ConditionAnalysis) -> float:
+    _airframe_numerator(ca, "lateral", "omega_phi/omega_d")
     dr = _oscillatory(ca, "dutch_roll")
     tf = transfer_function(ca.models["lateral"], "aileron", "phi")
     zeros = [z for z in tf.zeros if z.imag > 1e-9 * max(1.0, abs(z))]
