@@ -327,6 +327,48 @@ def metric_unit(name: str) -> str:
     return DECLARED[name]
 
 
+# Steady-state metrics (trims, steady manoeuvres): the axis whose loops could enter them, the
+# loop inputs that are zero in that steady state, and loops the definition holds open.
+_Steady = tuple[str, frozenset[str], frozenset[str]]
+_NONE: frozenset[str] = frozenset()
+_MANOEUVRE: _Steady = ("longitudinal", frozenset({"u"}), _NONE)  # constant-speed pull-up and turn
+_SPEED: _Steady = ("longitudinal", _NONE, frozenset({"throttle"}))  # 25.173: throttle fixed
+_STRAIGHT: _Steady = ("lateral", frozenset({"p", "r"}), _NONE)  # engine out: steady straight flight
+STEADY: dict[str, _Steady] = {
+    **{k: _MANOEUVRE for k in (
+        "elevator_per_g", "elevator_per_g_turn", "stick_force_per_g", "stick_force_per_g_turn", "stick_force_at_limit",
+    )},
+    "speed_stability.force_gradient": _SPEED,
+    **{k: _STRAIGHT for k in PERFORMANCE if k.startswith("engine_out.") and k != "engine_out.time_to_bank_20"},
+}
+
+
+def _steady_view(ca: ConditionAnalysis, kind: _Steady) -> ConditionAnalysis | str:
+    """The analysis a steady-state metric is computed on, or why there is none.
+
+    A loop enters a steady state through gain * H(0) * (its input's steady value): nothing
+    with a washout (H(0) = 0), nothing when its input is zero in that steady state (speed in
+    a constant-speed pull-up, roll and yaw rate in straight flight), nothing when the
+    definition holds it open (the throttle in a throttle-fixed speed-stability test). When
+    no loop of the axis enters, the steady metric is the bare airframe's, exactly; otherwise
+    it needs the closed-loop steady-state solution, which this version does not compute."""
+    axis, zero_inputs, held_open = kind
+    if axis not in ca.augmented:
+        return ca
+    acting = [
+        lp.name
+        for lp in ca.condition.sas or ()
+        if lp.axis == axis and lp.washout is None and lp.input not in zero_inputs and lp.surface not in held_open
+    ]
+    if acting:
+        return (
+            f"a steady state with the {axis} loop(s) {', '.join(acting)} closed (they act in this steady state) "
+            "needs the closed-loop steady-state solution, not computed by this version; the bare findings grade "
+            "the airframe"
+        )
+    return ca.bare()
+
+
 def compute_metrics(
     ca: ConditionAnalysis, cache: dict | None = None, only: frozenset[str] | None = None
 ) -> dict[str, Metric]:
@@ -343,10 +385,15 @@ def compute_metrics(
     registry += [(name, fn, unit) for name, (fn, unit) in PERFORMANCE.items()]
     if only is not None:
         registry = [r for r in registry if r[0] in only]
+    views = {kind: _steady_view(ca, kind) for kind in (_MANOEUVRE, _SPEED, _STRAIGHT)}
     for name, fn, unit in registry:
+        view = views[STEADY[name]] if name in STEADY else ca
+        if isinstance(view, str):
+            out[name] = Metric(None, unit, view)
+            continue
         try:
             with np.errstate(all="ignore"):
-                value = fn(ca, cache)
+                value = fn(view, cache)
         except _MissingError as exc:
             out[name] = Metric(None, unit, str(exc))
             continue
