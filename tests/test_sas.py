@@ -154,6 +154,19 @@ def test_pitch_attitude_hold(plant, servo, gm_book, k_book, zeta_book):
         assert zeta < 0.35  # "unacceptable"
 
 
+@pytest.mark.parametrize("k_rate,wn_chk,zeta_chk", [(-1.0, 1.54, 0.74), (-1.5, 1.65, 0.93)])
+def test_pitch_rate_inner_loop_of_airplane_j(k_rate, wn_chk, zeta_chk):
+    """VC-23 inner loop: q/delta_e = s * theta/delta_e (VC-04) with the 20/(s + 20) servo,
+    K_theta_dot = -1.0 and -1.5 deg/deg/s "move the short period poles toward much higher
+    damping ratios"; seed-methods [CHK] values, printed to two or three digits: +-half a unit."""
+    num, den = _attitude_hold(AIRPLANE_J * S, 20.0, -1.0)  # the q loop through the product's elements
+    wn, zeta = _pairs(closed_loop_roots(num, den, -k_rate))[-1]
+    assert wn == pytest.approx(wn_chk, abs=0.005)
+    assert zeta == pytest.approx(zeta_chk, abs=0.005)
+    _open_wn, open_zeta = _pairs(np.roots(den))[-1]
+    assert zeta > open_zeta  # "toward much higher damping ratios"
+
+
 def _gain_for_zeta(num, den, target: float) -> float:
     lo, hi = 0.1, 3.0
     for _ in range(60):
