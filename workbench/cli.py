@@ -23,6 +23,7 @@ from .analysis import ConditionAnalysis, analyse, analyse_condition
 from .catalogue import Record, load_catalogue
 from .database import embedded_ids, embedded_path, resolve_aircraft
 from .errors import InputError, WorkbenchError
+from .files import write_atomic
 from .linear_model import LAT_OUTPUTS, LON_OUTPUTS
 from .modes import Mode
 from .results import dumps, results_document, write_json
@@ -294,7 +295,7 @@ def audit_cmd(
     texts = [(path, make()) for path, make in outputs if path]  # rendered before any file is written
     note = _record(docs, "audit", history_path) if record else None
     for path, text in texts:
-        _write_atomic(path, text)
+        write_atomic(path, text)
     click.echo(audit.console_summary(doc), nl=False)
     for path, _text in texts:
         click.echo(f"wrote {path}")
@@ -313,37 +314,6 @@ def _baseline(given: str, aircraft: list[str], history_path: str | None):
     path = _history(history_path)
     picked, how = history.select(path, given, aircraft)
     return audit.baseline_from_documents(given, how, picked, str(path))
-
-
-def _write_atomic(path: str, text: str) -> None:
-    """A reader never sees a half-written file; a failure leaves none."""
-    import tempfile
-    from pathlib import Path
-
-    p = Path(path)
-    if p.exists() and not p.is_file():  # /dev/stdout, a fifo: renaming over it would replace the device
-        with p.open("w", encoding="utf-8") as f:
-            f.write(text)
-        return
-    try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
-    except OSError as exc:
-        raise WorkbenchError(f"{path}: cannot write ({exc.strerror or exc})") from None
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; CI artifacts and web folders need the usual mode
-        os.replace(tmp, p)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 @cli.command("history")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import shlex
 from pathlib import Path
 
@@ -11,6 +10,7 @@ import click
 from .aircraft import CLASSES, PHASES, parse_aircraft
 from .cli import cli
 from .errors import WorkbenchError
+from .files import write_atomic
 from .units import UnitParseError, to_internal
 
 __all__ = ["import_jsbsim_cmd"]
@@ -85,10 +85,7 @@ def import_jsbsim_cmd(
     command = _command(click.get_current_context().params)
     text = aircraft_yaml(path.stem, model, facts, conditions, klass, phase, _basis(basis), command)
     parse_aircraft(text, path=str(path), stem=path.stem)  # what we write must load
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    write_atomic(path, text)
     click.echo(f"wrote {path}: {len(conditions)} condition(s) of {model} ({facts['name']}), Class {klass}, {phase}")
 
 

@@ -11,6 +11,7 @@ import click
 from .cli import _catalogue, _catalogue_option, _console, cli
 from .database import resolve_aircraft
 from .errors import WorkbenchError
+from .files import write_all
 from .results import dumps
 from .sweep import SweepError, make_grid, parse_vary, sweep_condition
 from .units import UnitParseError, to_internal
@@ -112,7 +113,7 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
         from .sweep_report import render_sweep_report
 
         outputs.append((os.path.join(report_dir, f"{ac.id}-{fc.id}-sweep.html"), render_sweep_report(doc, res, job)))
-    _write_all(outputs)  # everything is rendered before anything is written
+    write_all(outputs)  # everything is rendered before anything is written
     for line in _summary(doc):
         click.echo(line)
     click.echo(f"evaluated in {elapsed:.2f} s ({grid.size / max(elapsed, 1e-9):,.0f} points/s, {workers} worker(s))",
@@ -121,33 +122,3 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
         click.echo(f"wrote {path}")
 
 
-def _write_all(outputs: list[tuple[str, str | bytes]]) -> None:
-    """Every output to a temporary file beside it, then all renamed: a failure leaves none."""
-    import tempfile
-
-    staged: list[tuple[str, Path]] = []
-    direct = [(Path(path), c) for path, c in outputs if Path(path).exists() and not Path(path).is_file()]
-    try:
-        for path, content in outputs:
-            p = Path(path)
-            if p.exists() and not p.is_file():  # /dev/stdout, a fifo: written in place, last
-                continue
-            try:
-                p.parent.mkdir(parents=True, exist_ok=True)
-                fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
-            except OSError as exc:
-                raise WorkbenchError(f"{path}: cannot write ({exc.strerror or exc})") from None
-            staged.append((tmp, p))
-            data = content.encode("utf-8") if isinstance(content, str) else content
-            with os.fdopen(fd, "wb") as f:
-                f.write(data)
-            os.chmod(tmp, 0o644)
-    except BaseException:
-        for tmp, _p in staged:
-            Path(tmp).unlink(missing_ok=True)
-        raise
-    for tmp, p in staged:
-        os.replace(tmp, p)
-    for p, content in direct:
-        with p.open("wb") as f:
-            f.write(content.encode("utf-8") if isinstance(content, str) else content)

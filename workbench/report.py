@@ -25,6 +25,7 @@ from .catalogue import Catalogue, Record
 from .database import data_dir
 from .errors import WorkbenchError
 from .evaluate import Context, limit_curve, matching_case
+from .files import write_atomic
 from .metrics import DECLARED, Metric
 
 __all__ = [
@@ -551,9 +552,7 @@ def render_pdf(html: str, path: Path) -> None:
             "`apt-get install libpango-1.0-0 libpangoft2-1.0-0` (Debian/Ubuntu) or `brew install pango`; "
             "the HTML report was written."
         ) from None
-    tmp = path.with_suffix(".pdf.tmp")
-    weasyprint.HTML(string=html, base_url=str(path.parent)).write_pdf(str(tmp))
-    os.replace(tmp, path)
+    write_atomic(path, weasyprint.HTML(string=html, base_url=str(path.parent)).write_pdf())
 
 
 @dataclass
@@ -566,12 +565,6 @@ class ReportFiles:
     pdf_error: str | None = None
 
 
-def _write_text(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
-
-
 def write_report(
     doc: dict, cat: Catalogue, out: Path, formats: tuple[str, ...], handout: bool, input_path: str = ""
 ) -> ReportFiles:
@@ -582,7 +575,7 @@ def write_report(
     files = ReportFiles(stem, None, None, None, summary_line(view))
     if "html" in formats:
         files.html = out / f"{stem}.html"
-        _write_text(files.html, html)
+        write_atomic(files.html, html)
     try:
         if "pdf" in formats:
             files.pdf = out / f"{stem}.pdf"
@@ -653,5 +646,5 @@ def write_index(entries: list[tuple[dict, ReportFiles]], out: Path) -> Path:
         )
     )
     path = out / "index.html"
-    _write_text(path, text)
+    write_atomic(path, text)
     return path

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +20,7 @@ from .analysis import AXES, ConditionAnalysis, analyse
 from .blocks import NonlinearRoll
 from .catalogue import Catalogue, load_catalogue
 from .evaluate import Context, evaluate_condition
+from .files import write_atomic
 from .metrics import Metric, compute_metrics
 from .performance import equivalent_airspeed
 from .roll import RollResponse, nonlinear_cross_check, speed_range
@@ -257,14 +256,4 @@ def dumps(doc: dict[str, Any]) -> str:
 
 def write_json(doc: dict[str, Any], path: str | Path) -> None:
     """Write atomically: a reader never sees a half-written file, a failure leaves none."""
-    path = Path(path)
-    text = dumps(doc)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, dumps(doc))

@@ -1,0 +1,74 @@
+"""Atomic output files: a reader never sees a half-written file, and a failure leaves none.
+
+Every output of the commands (results and audit JSON, JUnit XML, reports, imported aircraft
+files, sweep tables) goes through :func:`write_atomic` or, when several files must appear
+together or not at all, :func:`write_all`. Each file is written to a temporary file beside
+it and renamed over it. A path that exists but is not a regular file (``/dev/stdout``, a
+fifo) is written in place: renaming over it would replace the device.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+from .errors import WorkbenchError
+
+__all__ = ["write_atomic", "write_all"]
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _bytes(content: str | bytes) -> bytes:
+    return content.encode("utf-8") if isinstance(content, str) else content
+
+
+def _is_device(p: Path) -> bool:
+    return p.exists() and not p.is_file()
+
+
+def _stage(p: Path, content: str | bytes) -> str:
+    """Write ``content`` to a temporary file beside ``p``; returns its name."""
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    except OSError as exc:
+        raise WorkbenchError(f"{p}: cannot write ({exc.strerror or exc})") from None
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(_bytes(content))
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; CI artifacts and web folders need the usual mode
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return tmp
+
+
+def write_atomic(path: str | Path, content: str | bytes) -> None:
+    """Write one file atomically (text as UTF-8)."""
+    write_all([(path, content)])
+
+
+def write_all(outputs: Sequence[tuple[str | Path, str | bytes]]) -> None:
+    """Every output staged beside its path, then all renamed: a failure leaves none."""
+    staged: list[tuple[str, Path]] = []
+    direct = [(Path(path), c) for path, c in outputs if _is_device(Path(path))]
+    try:
+        for path, content in outputs:
+            if not _is_device(Path(path)):
+                staged.append((_stage(Path(path), content), Path(path)))
+    except BaseException:
+        for tmp, _p in staged:
+            Path(tmp).unlink(missing_ok=True)
+        raise
+    for tmp, p in staged:
+        os.replace(tmp, p)
+    for p, content in direct:  # written in place, last
+        with p.open("wb") as f:
+            f.write(_bytes(content))
