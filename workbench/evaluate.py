@@ -83,6 +83,16 @@ def _class_match(token: str, klass: str) -> bool:
     return klass == token or (token == "II" and klass in ("II-L", "II-C"))
 
 
+def allowed_values(a: Applies) -> tuple[tuple[str, Any], ...]:
+    """The applicability keys that list the allowed values of a context field, by field."""
+    return (
+        ("controller", a.controller),
+        ("speed_range", a.speed_ranges),
+        ("part23_category", a.part23_category),
+        ("propulsion", a.propulsion),
+    )
+
+
 def _applies(a: Applies, ctx: Context) -> str | None:
     """None when ``a`` admits the condition, else why not; raises _MissingError for unknown data."""
     if a.classes is not None and not any(_class_match(t, ctx.aircraft_class) for t in a.classes):
@@ -106,12 +116,7 @@ def _applies(a: Applies, ctx: Context) -> str | None:
             if not inside:
                 word = {"min": "from", "max": "up to", "above": "above", "below": "below"}[kind]
                 return f"applies {word} {name} {lim:g} {unit}; this condition is at {v:g} {unit}"
-    for name, allowed in (
-        ("controller", a.controller),
-        ("speed_range", a.speed_ranges),
-        ("part23_category", a.part23_category),
-        ("propulsion", a.propulsion),
-    ):
+    for name, allowed in allowed_values(a):
         if allowed is None:
             continue
         v = getattr(ctx, name)

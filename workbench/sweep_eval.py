@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from .catalogue import Case, Condition, Record, formula_names, unit_factor
-from .evaluate import _NEEDS, _class_match, _needed
+from .evaluate import _NEEDS, _class_match, _needed, allowed_values
 from .metrics import DECLARED
 from .sweep_metrics import MetricArray
 
@@ -267,12 +267,7 @@ def _applies(a: Any, ctx: PointContext, todo: np.ndarray) -> list[tuple[np.ndarr
         if failed:
             return [(todo, NA, f"applies to other {key.replace('_', ' ')}")]
     todo = _bounds_outcome(a, ctx, todo, out)
-    for name, allowed in (
-        ("controller", a.controller),
-        ("speed_range", a.speed_ranges),
-        ("part23_category", a.part23_category),
-        ("propulsion", a.propulsion),
-    ):
+    for name, allowed in allowed_values(a):
         if allowed is None:
             continue
         v = getattr(ctx, name)
