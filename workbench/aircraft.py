@@ -300,7 +300,22 @@ class Trim(_Strict):
         return v
 
 
-class ConditionModel(_Strict):
+class _SharedBlocks(_Strict):
+    """Optional blocks given per condition or, for every condition, at aircraft level
+    (a condition's own keys win, key by key: :func:`workbench.blocks.merge`)."""
+
+    controls: Controls | None = None
+    engines: list[Engine] | None = None
+    engine_out: EngineOut | None = None
+    speeds: Speeds | None = None
+    limits: Limits | None = None
+    sas: list[Loop] | None = None
+
+
+SHARED_BLOCKS = tuple(_SharedBlocks.model_fields)
+
+
+class ConditionModel(_SharedBlocks):
     id: str
     phase: str
     description: str | None = None
@@ -318,12 +333,6 @@ class ConditionModel(_Strict):
     dimensional: Dimensional | None = None
     state_space: StateSpace | None = None
     nonlinear_roll: NonlinearRoll | None = None
-    controls: Controls | None = None
-    engines: list[Engine] | None = None
-    engine_out: EngineOut | None = None
-    speeds: Speeds | None = None
-    limits: Limits | None = None
-    sas: list[Loop] | None = None
 
     @field_validator("id")
     @classmethod
@@ -375,7 +384,7 @@ class ConditionModel(_Strict):
         return self
 
 
-class AircraftModel(_Strict):
+class AircraftModel(_SharedBlocks):
     id: str
     name: str
     class_: str = Field(alias="class")
@@ -384,12 +393,6 @@ class AircraftModel(_Strict):
     notes: str | None = None
     part23_category: Literal["normal", "utility", "acrobatic", "commuter"] | None = None
     geometry: Geometry
-    controls: Controls | None = None
-    engines: list[Engine] | None = None
-    engine_out: EngineOut | None = None
-    speeds: Speeds | None = None
-    limits: Limits | None = None
-    sas: list[Loop] | None = None
     conditions: list[ConditionModel] = Field(min_length=1)
 
     @field_validator("class_")
@@ -780,7 +783,7 @@ def parse_aircraft(text: str, path: str = "<string>", stem: str | None = None) -
         model = AircraftModel.model_validate(data)
         _post_validate(model)
         # blocks at aircraft level apply to every condition; a condition's own keys win
-        blocks = [b for b in ("controls", "engines", "engine_out", "speeds", "limits", "sas") if b in data]
+        blocks = [b for b in SHARED_BLOCKS if b in data]
         if blocks:
             data = dict(data)
             data["conditions"] = [

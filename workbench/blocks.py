@@ -31,7 +31,7 @@ from .units import UnitParseError, to_internal
 
 __all__ = [
     "NonlinearRoll", "Controls", "Throttle", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits",
-    "BLOCKS", "merge",
+    "merge",
 ]
 
 
@@ -214,16 +214,6 @@ class NonlinearRoll(_Strict):
         if not all(math.isfinite(x) for x in (*self.t, *self.phi)):
             raise ValueError("t and phi must be finite numbers")
         return self
-
-
-#: the optional blocks and their models; engines is a list
-BLOCKS: dict[str, Any] = {
-    "controls": Controls,
-    "engines": list[Engine],
-    "engine_out": EngineOut,
-    "speeds": Speeds,
-    "limits": Limits,
-}
 
 
 def merge(base: Any, override: Any) -> Any:
