@@ -32,6 +32,7 @@ from pydantic import (
 
 from . import atmosphere
 from .blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
+from .blocks import _q as _quantity  # the quantity validator every block uses
 from .errors import InputError
 from .sas import Loop
 from .state_space import StateSpace
@@ -158,19 +159,6 @@ DIMENSIONAL_KEYS: dict[str, tuple[str, str, str]] = {
 _STARRED_SIDE_FORCE = ("Y_da", "Y_dr")
 
 # ------------------------------------------------------------ quantity validators
-
-
-def _quantity(default_unit: str, internal: str | None = None, *, positive: bool = False):
-    def parse(raw: Any) -> float:
-        try:
-            value = to_internal(raw, default_unit, internal)
-        except UnitParseError as exc:
-            raise ValueError(str(exc)) from None
-        if positive and not value > 0:
-            raise ValueError(f"must be positive, got {raw!r}")
-        return value
-
-    return BeforeValidator(parse)
 
 
 Length = Annotated[float, _quantity("ft")]
