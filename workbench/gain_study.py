@@ -126,8 +126,7 @@ def _broken(ac: Aircraft, fc: FlightCondition, loop: Loop) -> Any:
     return broken_loop(model, axis_loops, axis_loops.index(loop))
 
 
-def _locus(ac: Aircraft, fc: FlightCondition, loop: Loop, gains: np.ndarray) -> dict[str, Any]:
-    bl = _broken(ac, fc, loop)
+def _locus(bl: Any, loop: Loop, gains: np.ndarray) -> dict[str, Any]:
     poles = []
     for K in gains:
         lam = sorted(bl.eigenvalues(float(K)), key=lambda z: (round(z.real, 9), round(z.imag, 9)))
@@ -216,7 +215,7 @@ def gain_study(
              "graded": lv != NOT_EVALUATED, "unstable": lv == UNSTABLE}
             for g, lv in points
         ],
-        **_locus(ac, fc, loop, grid),
+        **_locus(bl, loop, grid),
     }
 
 
