@@ -5,12 +5,14 @@ tested against the per-condition models)."""
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from .aircraft import Aircraft
-from .linear_model import lat_derivatives, lon_derivatives
+from .linear_model import LAT_STATES, LON_STATES, LinearModel, lat_derivatives, lon_derivatives
 from .sweep import Points
 from .units import G0
 
@@ -19,12 +21,70 @@ __all__ = ["StackedModel", "longitudinal", "lateral"]
 
 @dataclass(frozen=True)
 class StackedModel:
+    """N linear models of one axis with the same states and inputs: ``A[N, n, n]``,
+    ``B[N, n, m]``; every per-point quantity is an array of shape [N]. A single condition
+    is the stack of one (:meth:`of`); :meth:`model` gives point ``i`` back as a
+    :class:`LinearModel`."""
+
     axis: str
-    A: np.ndarray  # [N, 4, 4]
-    B: np.ndarray  # [N, 4, m]
+    A: np.ndarray  # [N, n, n]
+    B: np.ndarray  # [N, n, m]
     V: np.ndarray  # [N]
     alpha0: np.ndarray  # [N]
-    derivatives: dict[str, np.ndarray]  # longitudinal: Za, Zq, Zde, Ma, Mq, Mde
+    derivatives: dict[str, np.ndarray]  # longitudinal: Za, Zq, Zde, Ma, Mq, Mde, each [N]
+    states: tuple[str, ...] = ()  # () means the canonical states of the axis
+    inputs: tuple[str, ...] = ()  # () means the canonical inputs of the axis
+    gamma0: np.ndarray | float = 0.0
+    foreign_states: tuple[str, ...] = ()
+    loop_states: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.states:
+            object.__setattr__(self, "states", LON_STATES if self.axis == "longitudinal" else LAT_STATES)
+        if not self.inputs:
+            object.__setattr__(self, "inputs", ("elevator",) if self.axis == "longitudinal" else ("aileron", "rudder"))
+
+    @property
+    def size(self) -> int:
+        return int(self.A.shape[0])
+
+    @classmethod
+    def of(cls, models: Sequence[LinearModel]) -> StackedModel:
+        """The stack of equal-size ``models`` (same axis, states and inputs)."""
+        first = models[0]
+        for m in models[1:]:
+            if (m.axis, m.states, m.inputs, m.loop_states, m.foreign_states) != (
+                first.axis, first.states, first.inputs, first.loop_states, first.foreign_states
+            ):
+                raise ValueError("a stack holds models of the same axis, states and inputs")
+        arr = lambda f: np.array([f(m) for m in models], dtype=float)  # noqa: E731
+        return cls(
+            first.axis,
+            np.stack([m.A for m in models]),
+            np.stack([m.B for m in models]),
+            arr(lambda m: m.V),
+            arr(lambda m: m.alpha0),
+            {k: arr(lambda m, k=k: m.derivatives[k]) for k in first.derivatives},
+            first.states,
+            first.inputs,
+            arr(lambda m: m.gamma0),
+            first.foreign_states,
+            first.loop_states,
+        )
+
+    def model(self, i: int, template: LinearModel | None = None) -> LinearModel:
+        """Point ``i`` as a :class:`LinearModel`; ``template`` supplies what a stack does
+        not carry (source, assumptions, thrust input)."""
+        gamma0 = float(np.broadcast_to(self.gamma0, (self.size,))[i])
+        derivs = {k: float(v[i]) for k, v in self.derivatives.items()}
+        base = dict(
+            axis=self.axis, A=self.A[i], B=self.B[i], states=self.states, inputs=self.inputs, V=float(self.V[i]),
+            alpha0=float(self.alpha0[i]), gamma0=gamma0, derivatives=derivs, foreign_states=self.foreign_states,
+            loop_states=self.loop_states,
+        )
+        if template is not None:
+            return dataclasses.replace(template, **base)
+        return LinearModel(source="stack", **base)
 
 
 def _solve_lower(E_diag: np.ndarray, E_off: np.ndarray, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
