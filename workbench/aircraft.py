@@ -36,7 +36,7 @@ from pydantic import (
 from . import atmosphere, plausibility
 from .blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from .blocks import _q as _quantity  # the quantity validator every block uses
-from .errors import InputError, one_line, quote
+from .errors import InputError, InputWarning, one_line, quote
 from .sas import Loop
 from .state_space import StateSpace
 from .units import BARE_NUMBERS, G0, UnitParseError, to_internal
@@ -59,10 +59,6 @@ __all__ = [
     "validate_text",
     "read_text",
 ]
-
-
-class InputWarning(UserWarning):
-    """A suspicious but usable input (e.g. a given q-bar far from the ISA value)."""
 
 
 # --------------------------------------------------------------------------- vocab

@@ -13,11 +13,14 @@ import dataclasses
 import difflib
 import hashlib
 from pathlib import Path
+from typing import TYPE_CHECKING, NamedTuple
 
-from .aircraft import Aircraft, load_aircraft
 from .errors import InputError, WorkbenchError
 
-__all__ = ["data_dir", "embedded_ids", "embedded_path", "resolve_aircraft", "reused_id_warning"]
+if TYPE_CHECKING:  # the loader pulls pint and pydantic: imported where an aircraft is read
+    from .aircraft import Aircraft
+
+__all__ = ["data_dir", "embedded_ids", "embedded_path", "embedded_headers", "resolve_aircraft", "reused_id_warning"]
 
 _PKG = Path(__file__).resolve().parent
 
@@ -35,6 +38,28 @@ def embedded_ids() -> list[str]:
 
 def embedded_path(aircraft_id: str) -> Path:
     return data_dir("aircraft_db") / f"{aircraft_id}.yaml"
+
+
+class Header(NamedTuple):
+    """What `workbench list` shows of an embedded file, read without loading its data."""
+
+    id: str
+    name: str
+    klass: str
+    source: str
+    conditions: tuple[str, ...]
+
+
+def embedded_headers() -> list[Header]:
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    out = []
+    for aid in embedded_ids():
+        raw = yaml.load(embedded_path(aid).read_text(encoding="utf-8"), Loader=loader)
+        conditions = tuple(str(c["id"]) for c in raw["conditions"])
+        out.append(Header(str(raw["id"]), str(raw["name"]), str(raw["class"]), str(raw["source"]), conditions))
+    return out
 
 
 def reused_id_warning(ac: Aircraft) -> str | None:
@@ -70,6 +95,8 @@ def _reused_id(ac: Aircraft) -> Aircraft:
 
 def resolve_aircraft(arg: str) -> Aircraft:
     """An aircraft from a file path or an embedded id."""
+    from .aircraft import load_aircraft
+
     p = Path(arg)
     if p.suffix in (".yaml", ".yml") or p.exists() or "/" in arg:
         return _reused_id(load_aircraft(p))

@@ -75,3 +75,7 @@ class InputError(WorkbenchError):
         if len(text) > MAX_MESSAGE:
             text = text[: MAX_MESSAGE - 1] + "…"
         return text
+
+
+class InputWarning(UserWarning):
+    """A suspicious but usable input (e.g. a given q-bar far from the ISA value)."""

@@ -1,4 +1,4 @@
-"""The ``workbench import-jsbsim`` command (registered on the main command group)."""
+"""The ``workbench import-jsbsim`` command ."""
 
 from __future__ import annotations
 
@@ -7,13 +7,13 @@ from pathlib import Path
 
 import click
 
-from .aircraft import CLASSES, PHASES, parse_aircraft
-from .cli import cli
-from .errors import WorkbenchError
-from .files import write_atomic
-from .units import UnitParseError, to_internal
+from workbench.aircraft import CLASSES, PHASES, parse_aircraft
+from workbench.errors import WorkbenchError
+from workbench.files import write_atomic
+from workbench.units import UnitParseError, to_internal
 
 __all__ = ["import_jsbsim_cmd"]
+
 
 def _quantity(text: str, default: str, option: str) -> float:
     try:
@@ -22,7 +22,7 @@ def _quantity(text: str, default: str, option: str) -> float:
         raise WorkbenchError(f"{option} {text!r}: {exc}") from None
 
 
-@cli.command("import-jsbsim")
+@click.command("import-jsbsim")
 @click.argument("model")
 @click.option("--altitude", required=True, help="Pressure altitude, e.g. 5000ft or 1500m (default unit ft).")
 @click.option("--speed", "speeds", required=True, multiple=True, help="Airspeed (default unit kt); repeat for more.")
@@ -52,7 +52,7 @@ def import_jsbsim_cmd(
     out: str,
 ) -> None:
     """Trim and linearize a JSBSim MODEL and write an aircraft file (one condition per speed)."""
-    from .jsbsim_import import Point, aircraft_yaml, guess_class, import_conditions
+    from workbench.jsbsim_import import Point, aircraft_yaml, guess_class, import_conditions
 
     h = _quantity(altitude, "ft", "--altitude")
     points = [

@@ -11,10 +11,11 @@ from pathlib import Path
 
 import click
 
-from .aircraft import read_text, validate_text
-from .cli import EXIT_INPUT, cli
-from .database import embedded_ids, embedded_path, reused_id_warning
-from .errors import InputError
+from workbench.aircraft import read_text, validate_text
+from workbench.database import embedded_ids, embedded_path, reused_id_warning
+from workbench.errors import InputError
+
+from .common import EXIT_INPUT
 
 __all__ = ["validate_cmd"]
 
@@ -26,7 +27,7 @@ def _path(name: str) -> Path:
     return p
 
 
-@cli.command("validate")
+@click.command("validate")
 @click.argument("files", nargs=-1, required=True)
 def validate_cmd(files: tuple[str, ...]) -> int:
     """List every problem of each aircraft FILE (or embedded id); exit 2 if any file has one."""

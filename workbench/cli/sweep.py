@@ -1,4 +1,4 @@
-"""The ``workbench sweep`` command (registered on the main command group)."""
+"""The ``workbench sweep`` command ."""
 
 from __future__ import annotations
 
@@ -9,14 +9,15 @@ from pathlib import Path
 
 import click
 
-from .cli import _catalogue, _catalogue_option, _console, cli
-from .database import resolve_aircraft
-from .errors import WorkbenchError
-from .files import write_all
-from .results import dumps
-from .sweep import SweepError, make_grid, parse_vary, sweep_condition
-from .typeset import quantity_text
-from .units import UnitParseError, to_internal
+from workbench.database import resolve_aircraft
+from workbench.errors import WorkbenchError
+from workbench.files import write_all
+from workbench.results import dumps
+from workbench.sweep import SweepError, make_grid, parse_vary, sweep_condition
+from workbench.typeset import quantity_text
+from workbench.units import UnitParseError, to_internal
+
+from .common import catalogue_option, console, load_catalogue_option
 
 __all__ = ["sweep_cmd", "given_units"]
 
@@ -53,8 +54,8 @@ def _cg_ref(text: str | None, varies) -> float | None:
 def given_units(varies: tuple[str, ...]) -> dict[str, str]:
     """The unit each --vary quantity was given in (``speed=250kt:350kt:5`` -> kt), so the
     summary speaks the user's units; a plain number means the quantity's internal unit."""
-    from .sweep import VARY_UNITS
-    from .units import Q_
+    from workbench.sweep import VARY_UNITS
+    from workbench.units import Q_
 
     out = {}
     for spec in varies:
@@ -74,7 +75,7 @@ def given_units(varies: tuple[str, ...]) -> dict[str, str]:
 
 
 def _at_text(name: str, q: dict, units: dict[str, str]) -> str:
-    from .units import Q_
+    from workbench.units import Q_
 
     unit = units.get(name)
     value = q["value"]
@@ -85,30 +86,42 @@ def _at_text(name: str, q: dict, units: dict[str, str]) -> str:
 
 
 def _summary(doc: dict, units: dict[str, str] | None = None) -> list[str]:
-    lines = [f"{doc['aircraft']} {doc['condition']['id']}: {doc['points']:,} points, "
-             f"{len(doc['requirements'])} requirements swept, {len(doc['not_swept'])} not swept"]
+    lines = [
+        f"{doc['aircraft']} {doc['condition']['id']}: {doc['points']:,} points, "
+        f"{len(doc['requirements'])} requirements swept, {len(doc['not_swept'])} not swept"
+    ]
     for r in doc["requirements"]:
         w = r["worst"]
         if w is None:
             continue
-        grade = w["status"] if r["grading"] == "pass-fail" else (
-            f"Level {w['level']}" if w["level"] is not None else "worse than Level 3")
+        grade = (
+            w["status"]
+            if r["grading"] == "pass-fail"
+            else (f"Level {w['level']}" if w["level"] is not None else "worse than Level 3")
+        )
         at = ", ".join(_at_text(k, q, units or {}) for k, q in w["at"].items())
         val = w["value"]["value"]
         if w["value"].get("infinite") or val in ("inf", "-inf"):
             shown = "∞" if val != "-inf" else "-∞"
         else:
             shown = "n/a" if val is None else quantity_text(val, w["value"]["unit"])
-        lines.append(f"  {r['requirement']}: worst {grade} ({w['metric']} {shown}) at {at}; "
-                     f"{sum(b['points'] for b in r['boundaries'])} boundary crossings")
+        lines.append(
+            f"  {r['requirement']}: worst {grade} ({w['metric']} {shown}) at {at}; "
+            f"{sum(b['points'] for b in r['boundaries'])} boundary crossings"
+        )
     return lines
 
 
-@cli.command("sweep")
+@click.command("sweep")
 @click.argument("aircraft")
 @click.option("--condition", "condition", required=True, help="The condition whose derivatives are held.")
-@click.option("--vary", "varies", multiple=True, required=True,
-              help="NAME=START:STOP:N, NAME in speed, altitude, weight, cg (e.g. speed=200ft/s:400ft/s:100).")
+@click.option(
+    "--vary",
+    "varies",
+    multiple=True,
+    required=True,
+    help="NAME=START:STOP:N, NAME in speed, altitude, weight, cg (e.g. speed=200ft/s:400ft/s:100).",
+)
 @click.option("--cg-ref", help="Centre of gravity of the condition's data, fraction of cbar (with --vary cg).")
 @click.option("--json", "json_out", type=click.Path(dir_okay=False), help="Write the sweep document here.")
 @click.option("--table", "table_out", type=click.Path(dir_okay=False), help="Write one row per point (Parquet).")
@@ -116,15 +129,25 @@ def _summary(doc: dict, units: dict[str, str] | None = None) -> list[str]:
 @click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True, help="Processes.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 @click.option("--bare", is_flag=True, help="Sweep the bare airframe of a condition that closes sas loops.")
-@_catalogue_option
-def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: str | None, json_out: str | None,
-              table_out: str | None, report_dir: str | None, workers: int, quiet: bool, bare: bool,
-              catalogue_dir: str | None) -> None:
+@catalogue_option
+def sweep_cmd(
+    aircraft: str,
+    condition: str,
+    varies: tuple[str, ...],
+    cg_ref: str | None,
+    json_out: str | None,
+    table_out: str | None,
+    report_dir: str | None,
+    workers: int,
+    quiet: bool,
+    bare: bool,
+    catalogue_dir: str | None,
+) -> None:
     """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from .sweep_results import sweep_document, sweep_table, table_bytes
-    from .sweep_run import SweepJob, run_sweep, swept_records
+    from workbench.sweep_results import sweep_document, sweep_table, table_bytes
+    from workbench.sweep_run import SweepJob, run_sweep, swept_records
 
     grid = make_grid([parse_vary(v) for v in varies])
     ref = _cg_ref(cg_ref, grid.varies)
@@ -133,12 +156,12 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
     _out_file(report_dir, "--report", folder=True)
     ac = resolve_aircraft(aircraft)
     fc = sweep_condition(ac, condition, bare)
-    catalogue = _catalogue(catalogue_dir)
+    catalogue = load_catalogue_option(catalogue_dir)
     records, skipped = swept_records(catalogue, ac.basis)
     job = SweepJob(ac, fc, grid, ref, tuple(records))
     start = time.perf_counter()
     columns = (TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, disable=quiet, transient=True, console=_console(stderr=True)) as bar:
+    with Progress(*columns, disable=quiet, transient=True, console=console(stderr=True)) as bar:
         task = bar.add_task("sweep", total=grid.size)
         res = run_sweep(job, workers, progress=lambda n: bar.advance(task, n))
     elapsed = time.perf_counter() - start
@@ -149,15 +172,14 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
     if table_out:
         outputs.append((table_out, table_bytes(sweep_table(job, res))))
     if report_dir:
-        from .sweep_report import render_sweep_report
+        from workbench.sweep_report import render_sweep_report
 
         outputs.append((os.path.join(report_dir, f"{ac.id}-{fc.id}-sweep.html"), render_sweep_report(doc, res, job)))
     write_all(outputs)  # everything is rendered before anything is written
     for line in _summary(doc, given_units(varies)):
         click.echo(line)
-    click.echo(f"evaluated in {elapsed:.2f} s ({grid.size / max(elapsed, 1e-9):,.0f} points/s, {workers} worker(s))",
-               err=True)
+    click.echo(
+        f"evaluated in {elapsed:.2f} s ({grid.size / max(elapsed, 1e-9):,.0f} points/s, {workers} worker(s))", err=True
+    )
     for path, _c in outputs:
         click.echo(f"wrote {path}")
-
-

@@ -1,16 +1,15 @@
-"""The ``workbench gain`` command (registered on the main command group): a gain study."""
+"""The ``workbench gain`` command : a gain study."""
 
 from __future__ import annotations
 
 import click
 
-from .catalogue import load_catalogue
-from .cli import cli
-from .database import resolve_aircraft
-from .errors import WorkbenchError
-from .gain_study import find_loop, gain_study
-from .results import _round, write_json
-from .units import UnitParseError, to_internal
+from workbench.catalogue import load_catalogue
+from workbench.database import resolve_aircraft
+from workbench.errors import WorkbenchError
+from workbench.gain_study import find_loop, gain_study
+from workbench.results import _round, write_json
+from workbench.units import UnitParseError, to_internal
 
 __all__ = ["gain_cmd", "parse_range", "summary_lines"]
 
@@ -80,7 +79,7 @@ def summary_lines(doc: dict) -> list[str]:
     return lines
 
 
-@cli.command("gain")
+@click.command("gain")
 @click.argument("aircraft")
 @click.option("--condition", "-c", required=True, help="Condition id.")
 @click.option("--loop", "loop_name", required=True, help="Name of the sas loop whose gain is swept.")
