@@ -37,7 +37,7 @@ from . import atmosphere, plausibility
 from .blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from .blocks import _q as _quantity  # the quantity validator every block uses
 from .errors import InputError, InputWarning, one_line, quote
-from .sas import Loop
+from .loops import Loop
 from .state_space import StateSpace
 from .units import BARE_NUMBERS, G0, UnitParseError, to_internal
 
