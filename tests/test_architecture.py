@@ -42,8 +42,8 @@ def test_light_start(argv):
     """`workbench --help` and `workbench list` import none of the heavy libraries (what keeps
     them under half a second; the time itself is not tested: machines differ)."""
     code = (
-        "import sys; from workbench.cli import main; rc = main(%r); "
-        "print('LOADED:' + ' '.join(sorted(m for m in %r if m in sys.modules))); sys.exit(rc)" % (argv, HEAVY)
+        f"import sys; from workbench.cli import main; rc = main({argv!r}); "
+        f"print('LOADED:' + ' '.join(sorted(m for m in {HEAVY!r} if m in sys.modules))); sys.exit(rc)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=SUBPROCESS_LIMIT)
     assert out.returncode == 0, out.stderr
