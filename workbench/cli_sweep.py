@@ -132,7 +132,7 @@ def sweep_cmd(aircraft: str, condition: str, varies: tuple[str, ...], cg_ref: st
         _out_file(path, option)
     _out_file(report_dir, "--report", folder=True)
     ac = resolve_aircraft(aircraft)
-    fc = sweep_condition(ac, condition, bare)
+    fc = sweep_condition(ac, condition, bare, grid, ref)
     catalogue = _catalogue(catalogue_dir)
     records, skipped = swept_records(catalogue, ac.basis)
     job = SweepJob(ac, fc, grid, ref, tuple(records))

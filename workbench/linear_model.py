@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,6 +35,12 @@ from .units import G0
 
 __all__ = [
     "LinearModel",
+    "StackedModel",
+    "lon_aero_stack",
+    "lat_aero_stack",
+    "lon_dimensional_stack",
+    "lat_dimensional_stack",
+    "state_space_stack",
     "ThrustInput",
     "acceleration_derivatives",
     "lon_derivatives",
@@ -152,6 +159,74 @@ class LinearModel:
         raise KeyError(name)
 
 
+@dataclass(frozen=True)
+class StackedModel:
+    """N linear models of one axis with the same states and inputs: ``A[N, n, n]``,
+    ``B[N, n, m]``; every per-point quantity is an array of shape [N]. A single condition
+    is the stack of one (:meth:`of`); :meth:`model` gives point ``i`` back as a
+    :class:`LinearModel`."""
+
+    axis: str
+    A: np.ndarray  # [N, n, n]
+    B: np.ndarray  # [N, n, m]
+    V: np.ndarray  # [N]
+    alpha0: np.ndarray  # [N]
+    derivatives: dict[str, np.ndarray]  # longitudinal: Za, Zq, Zde, Ma, Mq, Mde, each [N]
+    states: tuple[str, ...] = ()  # () means the canonical states of the axis
+    inputs: tuple[str, ...] = ()  # () means the canonical inputs of the axis
+    gamma0: np.ndarray | float = 0.0
+    foreign_states: tuple[str, ...] = ()
+    loop_states: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.states:
+            object.__setattr__(self, "states", LON_STATES if self.axis == "longitudinal" else LAT_STATES)
+        if not self.inputs:
+            object.__setattr__(self, "inputs", ("elevator",) if self.axis == "longitudinal" else ("aileron", "rudder"))
+
+    @property
+    def size(self) -> int:
+        return int(self.A.shape[0])
+
+    @classmethod
+    def of(cls, models: Sequence[LinearModel]) -> StackedModel:
+        """The stack of equal-size ``models`` (same axis, states and inputs)."""
+        first = models[0]
+        for m in models[1:]:
+            if (m.axis, m.states, m.inputs, m.loop_states, m.foreign_states) != (
+                first.axis, first.states, first.inputs, first.loop_states, first.foreign_states
+            ):
+                raise ValueError("a stack holds models of the same axis, states and inputs")
+        arr = lambda f: np.array([f(m) for m in models], dtype=float)  # noqa: E731
+        return cls(
+            first.axis,
+            np.stack([m.A for m in models]),
+            np.stack([m.B for m in models]),
+            arr(lambda m: m.V),
+            arr(lambda m: m.alpha0),
+            {k: arr(lambda m, k=k: m.derivatives[k]) for k in first.derivatives},
+            first.states,
+            first.inputs,
+            arr(lambda m: m.gamma0),
+            first.foreign_states,
+            first.loop_states,
+        )
+
+    def model(self, i: int, template: LinearModel | None = None) -> LinearModel:
+        """Point ``i`` as a :class:`LinearModel`; ``template`` supplies what a stack does
+        not carry (source, assumptions, thrust input)."""
+        gamma0 = float(np.broadcast_to(self.gamma0, (self.size,))[i])
+        derivs = {k: float(v[i]) for k, v in self.derivatives.items()}
+        base = dict(
+            axis=self.axis, A=self.A[i], B=self.B[i], states=self.states, inputs=self.inputs, V=float(self.V[i]),
+            alpha0=float(self.alpha0[i]), gamma0=gamma0, derivatives=derivs, foreign_states=self.foreign_states,
+            loop_states=self.loop_states,
+        )
+        if template is not None:
+            return dataclasses.replace(template, **base)
+        return LinearModel(source="stack", **base)
+
+
 def _require(fc: FlightCondition, ac: Aircraft, what: str) -> Inertia:
     if fc.inertia is None:
         raise InputError(f"missing required value (needed for {what})", file=ac.path, condition=fc.id, key="inertia")
@@ -162,7 +237,21 @@ class ModelError(ValueError):
     """The derivatives do not give a usable model (e.g. singular mass matrix)."""
 
 
+def _points(x: Any, n: int | None = None) -> np.ndarray:
+    """``x`` as a per-point array [N] (a scalar of one condition is the stack of one)."""
+    a = np.atleast_1d(np.asarray(x, dtype=float))
+    return a if n is None or a.size == n else np.broadcast_to(a, (n,)).copy()
+
+
+def _eye(n: int, size: int = 4) -> np.ndarray:
+    E = np.zeros((n, size, size))
+    E[:] = np.eye(size)
+    return E
+
+
 def _solve(E: np.ndarray, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """x' = E^-1 A x + E^-1 B u for every point of the stack (LAPACK per matrix, so a point
+    gives the same numbers in a stack of one as in a stack of many)."""
     try:
         return np.linalg.solve(E, A), np.linalg.solve(E, B)
     except np.linalg.LinAlgError:
@@ -179,7 +268,7 @@ def lon_derivatives(
 ) -> dict[str, Any]:
     """Stability-axis dimensional longitudinal derivatives (X_u ... M_de, per rad) from the
     non-dimensional ones (Roskam Part I ch. 5; Etkin & Reid ch. 4). Scalars or arrays of
-    conditions alike: the sweep (``sweep_models``) stacks them."""
+    points alike (the builders below pass arrays [N])."""
     CL1, CD1 = d["CL"], d["CD"]
     CLu = d.get("CL_u", mach * d.get("CL_M", 0.0))
     CDu = d.get("CD_u", mach * d.get("CD_M", 0.0))
@@ -253,48 +342,58 @@ def _thrust_input(ac: Aircraft, fc: FlightCondition, E: np.ndarray, s: float, c:
     return ThrustInput(b, th.thrust_per_rad, th.spool_up, note)
 
 
+def lon_aero_stack(
+    d: dict, S: float, cbar: float, V: Any, qbar: Any, mass: Any, weight: Any, mach: Any, alpha0: Any, gamma0: Any,
+    Iyy: Any,
+) -> tuple[StackedModel, np.ndarray]:
+    """(the longitudinal models, their mass matrices E[N, 4, 4]) of the non-dimensional
+    stability-axis set ``d`` at N points: every argument a scalar or an array [N]."""
+    U = _points(V)
+    n = U.size
+    k = lon_derivatives(d, mass, U, qbar * S, cbar, Iyy, mach, weight, gamma0)
+    zero = np.zeros(n)
+    Xu, Xa, Xq, Zu, Za, Zad, Zq = (k[name] + zero for name in ("Xu", "Xa", "Xq", "Zu", "Za", "Zad", "Zq"))
+    Mu, Ma, Mad, Mq, Xde, Zde, Mde = (k[name] + zero for name in ("Mu", "Ma", "Mad", "Mq", "Xde", "Zde", "Mde"))
+    th1 = _points(gamma0, n)  # stability axes: the x axis is along the trim velocity
+    A = np.zeros((n, 4, 4))
+    A[:, 0] = np.stack([Xu, Xa, Xq, -G0 * np.cos(th1)], axis=1)
+    A[:, 1] = np.stack([Zu, Za, U + Zq, -G0 * np.sin(th1)], axis=1)
+    A[:, 2] = np.stack([Mu, Ma, Mq, zero], axis=1)
+    A[:, 3, 2] = 1.0
+    B = np.stack([Xde, Zde, Mde, zero], axis=1)[:, :, None]
+    E = _eye(n)
+    E[:, 1, 1] = U - Zad
+    E[:, 2, 1] = -Mad
+    A, B = _solve(E, A, B)
+    derivs = {"Za": Za, "Zq": Zq, "Zde": Zde, "Ma": Ma, "Mq": Mq, "Mde": Mde}
+    return StackedModel("longitudinal", A, B, U, _points(alpha0, n), derivs, gamma0=th1), E
+
+
 def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     d = fc.aero or {}
     assert ac.cbar is not None
-    U = fc.V
     Iyy = _require(fc, ac, "the longitudinal aero set").Iyy  # Iyy is the same in body and stability axes
-    th1 = fc.gamma0  # stability axes: the x axis is along the trim velocity
     assumptions = [] if "CTx_u" in d else ["thrust independent of speed (no CTx_u given)"]
-    k = lon_derivatives(d, fc.mass, U, fc.qbar * ac.S, ac.cbar, Iyy, fc.mach, fc.weight, fc.gamma0)
-    Xu, Xa, Xq, Zu, Za, Zad, Zq = (float(k[n]) for n in ("Xu", "Xa", "Xq", "Zu", "Za", "Zad", "Zq"))
-    Mu, Ma, Mad, Mq, Xde, Zde, Mde = (float(k[n]) for n in ("Mu", "Ma", "Mad", "Mq", "Xde", "Zde", "Mde"))
-    E = np.array([[1, 0, 0, 0], [0, U - Zad, 0, 0], [0, -Mad, 1, 0], [0, 0, 0, 1.0]])
-    A = np.array(
-        [
-            [Xu, Xa, Xq, -G0 * math.cos(th1)],
-            [Zu, Za, U + Zq, -G0 * math.sin(th1)],
-            [Mu, Ma, Mq, 0.0],
-            [0.0, 0.0, 1.0, 0.0],
-        ]
+    stack, E = lon_aero_stack(
+        d, ac.S, ac.cbar, fc.V, fc.qbar, fc.mass, fc.weight, fc.mach, fc.alpha0, fc.gamma0, Iyy
     )
-    B = np.array([[Xde], [Zde], [Mde], [0.0]])
-    A, B = _solve(E, A, B)
-    thrust = _thrust_input(ac, fc, E, 0.0, 1.0)
-    derivs = {"Za": Za, "Zq": Zq, "Zde": Zde, "Ma": Ma, "Mq": Mq, "Mde": Mde}
-    return LinearModel(
-        "longitudinal", A, B, LON_STATES, ("elevator",), U, fc.alpha0, fc.gamma0, "aero", tuple(assumptions), derivs,
-        thrust=thrust,
-    )
+    thrust = _thrust_input(ac, fc, E[0], 0.0, 1.0)
+    return dataclasses.replace(stack.model(0), source="aero", assumptions=tuple(assumptions), thrust=thrust)
 
 
-def _trim_velocity(fc: FlightCondition, axes: str) -> tuple[float, float, float]:
-    """(U0, W0, theta0) of the derivative axes."""
+def _trim_velocity(V: np.ndarray, alpha0: np.ndarray, gamma0: np.ndarray, axes: str) -> tuple[Any, Any, Any]:
+    """(U0, W0, theta0) of the derivative axes, per point."""
     if axes == "body":
-        return fc.V * math.cos(fc.alpha0), fc.V * math.sin(fc.alpha0), fc.theta0
-    return fc.V, 0.0, fc.gamma0
+        return V * np.cos(alpha0), V * np.sin(alpha0), alpha0 + gamma0
+    return V, np.zeros_like(V), gamma0
 
 
-def acceleration_derivatives(d: dict, U0: float, W0: float) -> tuple[dict[str, float], list[str]]:
-    """X_udot, X_wdot, Z_udot, M_udot of a dimensional set in its axes (trim velocity U0, W0),
-    with the assumption made when the set leaves them blank."""
+def acceleration_derivatives(d: dict, U0: Any, W0: Any) -> tuple[dict[str, Any], list[str]]:
+    """X_udot, X_wdot, Z_udot, M_udot of a dimensional set in its axes (trim velocity U0, W0,
+    scalars or arrays), with the assumption made when the set leaves them blank."""
     assumptions: list[str] = []
     udot = {k: d.get(k) for k in ("X_udot", "X_wdot", "Z_udot", "M_udot")}
-    if d["axes"] == "body" and all(v is None for v in udot.values()) and W0 != 0.0:
+    if d["axes"] == "body" and all(v is None for v in udot.values()) and np.any(np.asarray(W0) != 0.0):
         # The unsteady (downwash-lag) terms are a normal force and a moment that depend
         # on alpha_dot = (U0 w_dot - W0 u_dot)/V^2, not on w_dot alone. Read the tabulated
         # body-axis Z_wdot, M_wdot that way and the other body-axis acceleration
@@ -311,37 +410,39 @@ def acceleration_derivatives(d: dict, U0: float, W0: float) -> tuple[dict[str, f
             "M_udot": -t * d["M_wdot"],
         }
         assumptions.append("w_dot derivatives act through alpha_dot (the u_dot and X terms follow from tan(alpha0))")
-    return {k: v or 0.0 for k, v in udot.items()}, assumptions
+    return {k: 0.0 if v is None else v for k, v in udot.items()}, assumptions
 
 
-def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
-    d = fc.dimensional or {}
+def lon_dimensional_stack(
+    d: dict, V: Any, alpha0: Any, gamma0: Any
+) -> tuple[StackedModel, np.ndarray, np.ndarray, list[str]]:
+    """(the longitudinal models in canonical states, their mass matrices E in the
+    derivative axes, the transformations T from [u, w, q, theta] to [V, alpha, q, theta],
+    the assumptions) of the dimensional set ``d`` at N points."""
+    V = _points(V)
+    n = V.size
+    alpha0, gamma0 = _points(alpha0, n), _points(gamma0, n)
     axes = d["axes"]
-    U0, W0, th0 = _trim_velocity(fc, axes)
-    V = fc.V
+    U0, W0, th0 = _trim_velocity(V, alpha0, gamma0, axes)
     udot, assumptions = acceleration_derivatives(d, U0, W0)
-    Xud, Xwd, Zud, Mud = (udot[k] or 0.0 for k in ("X_udot", "X_wdot", "Z_udot", "M_udot"))
-    E = np.array(
-        [
-            [1 - Xud, -Xwd, 0, 0],
-            [-Zud, 1 - d["Z_wdot"], 0, 0],
-            [-Mud, -d["M_wdot"], 1, 0],
-            [0, 0, 0, 1.0],
-        ]
-    )
-    A = np.array(
-        [
-            [d["X_u"], d["X_w"], d["X_q"] - W0, -G0 * math.cos(th0)],
-            [d["Z_u"], d["Z_w"], d["Z_q"] + U0, -G0 * math.sin(th0)],
-            [d["M_u"], d["M_w"], d["M_q"], 0.0],
-            [0.0, 0.0, 1.0, 0.0],
-        ]
-    )
-    B = np.array([[d.get("X_de", 0.0)], [d.get("Z_de", 0.0)], [d.get("M_de", 0.0)], [0.0]])
+    zero = np.zeros(n)
+    Xud, Xwd, Zud, Mud = (udot[k] + zero for k in ("X_udot", "X_wdot", "Z_udot", "M_udot"))
+    E = _eye(n)
+    E[:, 0, 0], E[:, 0, 1] = 1 - Xud, -Xwd
+    E[:, 1, 0], E[:, 1, 1] = -Zud, 1 - d["Z_wdot"]
+    E[:, 2, 0], E[:, 2, 1] = -Mud, -d["M_wdot"]
+    A = np.zeros((n, 4, 4))
+    A[:, 0] = np.stack([zero + d["X_u"], zero + d["X_w"], d["X_q"] - W0, -G0 * np.cos(th0)], axis=1)
+    A[:, 1] = np.stack([zero + d["Z_u"], zero + d["Z_w"], d["Z_q"] + U0, -G0 * np.sin(th0)], axis=1)
+    A[:, 2, :3] = (d["M_u"], d["M_w"], d["M_q"])
+    A[:, 3, 2] = 1.0
+    B = np.zeros((n, 4, 1))
+    B[:, :3, 0] = (d.get("X_de", 0.0), d.get("Z_de", 0.0), d.get("M_de", 0.0))
     A, B = _solve(E, A, B)
-    thrust = _thrust_input(ac, fc, E, W0 / V, U0 / V)  # the stability x axis in the derivative axes
     # [u, w, q, theta] -> [V, alpha, q, theta]: dV = (U0 u + W0 w)/V, dalpha = (U0 w - W0 u)/V^2
-    T = np.array([[U0 / V, W0 / V, 0, 0], [-W0 / V**2, U0 / V**2, 0, 0], [0, 0, 1.0, 0], [0, 0, 0, 1.0]])
+    T = _eye(n)
+    T[:, 0, 0], T[:, 0, 1] = U0 / V, W0 / V
+    T[:, 1, 0], T[:, 1, 1] = -W0 / V**2, U0 / V**2
     # normal force (along the stability z axis, z_s = (-s, 0, c) in body axes) and moment per
     # alpha at constant speed: du = -V s dalpha, dw = V c dalpha
     s, c = W0 / V, U0 / V
@@ -351,22 +452,24 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
         "Zq": -s * X("q") + c * d["Z_q"],
         "Zde": -s * X("de") + c * d.get("Z_de", 0.0),
         "Ma": V * (-s * d["M_u"] + c * d["M_w"]),
-        "Mq": d["M_q"],
-        "Mde": d.get("M_de", 0.0),
+        "Mq": d["M_q"] + zero,
+        "Mde": d.get("M_de", 0.0) + zero,
     }
-    return LinearModel(
-        "longitudinal",
-        T @ A @ np.linalg.inv(T),
-        T @ B,
-        LON_STATES,
-        ("elevator",),
-        V,
-        fc.alpha0,
-        fc.gamma0,
-        f"dimensional/{axes}",
-        tuple(assumptions),
-        derivs,
-        thrust=None if thrust is None else dataclasses.replace(thrust, b=T @ thrust.b),
+    stack = StackedModel("longitudinal", T @ A @ np.linalg.inv(T), T @ B, V, alpha0, derivs, gamma0=gamma0)
+    return stack, E, T, assumptions
+
+
+def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
+    d = fc.dimensional or {}
+    stack, E, T, assumptions = lon_dimensional_stack(d, fc.V, fc.alpha0, fc.gamma0)
+    # the stability x axis (the thrust line) in the derivative axes: (cos, sin) = (U0, W0)/V
+    c, s = T[0, 0, 0], T[0, 0, 1]
+    thrust = _thrust_input(ac, fc, E[0], float(s), float(c))
+    return dataclasses.replace(
+        stack.model(0),
+        source=f"dimensional/{d['axes']}",
+        assumptions=tuple(assumptions),
+        thrust=None if thrust is None else dataclasses.replace(thrust, b=T[0] @ thrust.b),
     )
 
 
@@ -374,91 +477,122 @@ def _lon_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
 
 
 def _lat_equations(
-    fc: FlightCondition,
-    U0: float,
-    W0: float,
-    th0: float,
-    Y: tuple[float, float, float, float, float],
-    L: tuple[float, ...],
-    N: tuple[float, ...],
-    inertia: Inertia | None,
+    V: np.ndarray, U0: Any, W0: Any, th0: Any, Y: tuple, L: tuple, N: tuple, inertia: dict[str, Any] | None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Lateral model [beta, p, r, phi] in the derivative axes (phi of those axes).
+    """Lateral models [beta, p, r, phi] in the derivative axes (phi of those axes), N points.
 
     Y = (Y_v [1/s], Y_p, Y_r [ft/s], Y_da, Y_dr [ft/s^2]); L, N = (beta, p, r, da, dr)
-    as angular accelerations. With ``inertia`` the L, N are unprimed and the Ixz
-    coupling is solved here; without it they are primed already.
+    as angular accelerations. With ``inertia`` (Ixx, Izz, Ixz in the derivative axes) the
+    L, N are unprimed and the Ixz coupling is solved here; without it they are primed already.
     """
-    V = fc.V
+    n = V.size
+    zero = np.zeros(n)
     Yv, Yp, Yr, Yda, Ydr = Y
-    E = np.eye(4)
+    E = _eye(n)
     if inertia is not None:
-        E[1, 2] = -inertia.Ixz / inertia.Ixx
-        E[2, 1] = -inertia.Ixz / inertia.Izz
-    A = np.array(
-        [
-            [Yv, (Yp + W0) / V, (Yr - U0) / V, G0 * math.cos(th0) / V],
-            [L[0], L[1], L[2], 0.0],
-            [N[0], N[1], N[2], 0.0],
-            [0.0, 1.0, math.tan(th0), 0.0],
-        ]
-    )
-    B = np.array([[Yda / V, Ydr / V], [L[3], L[4]], [N[3], N[4]], [0.0, 0.0]])
+        E[:, 1, 2] = -inertia["Ixz"] / inertia["Ixx"]
+        E[:, 2, 1] = -inertia["Ixz"] / inertia["Izz"]
+    A = np.zeros((n, 4, 4))
+    A[:, 0] = np.stack([zero + Yv, (Yp + W0) / V, (Yr - U0) / V, G0 * np.cos(th0) / V], axis=1)
+    A[:, 1, :3] = np.stack([zero + x for x in L[:3]], axis=1)
+    A[:, 2, :3] = np.stack([zero + x for x in N[:3]], axis=1)
+    A[:, 3, 1] = 1.0
+    A[:, 3, 2] = np.tan(th0)
+    B = np.zeros((n, 4, 2))
+    B[:, 0] = np.stack([Yda / V, Ydr / V], axis=1)
+    B[:, 1] = np.stack([zero + L[3], zero + L[4]], axis=1)
+    B[:, 2] = np.stack([zero + N[3], zero + N[4]], axis=1)
     return _solve(E, A, B)
 
 
-def _to_canonical_lat(fc: FlightCondition, A: np.ndarray, B: np.ndarray, axes: str) -> tuple[np.ndarray, np.ndarray]:
+def _to_canonical_lat(
+    A: np.ndarray, B: np.ndarray, alpha0: np.ndarray, gamma0: np.ndarray, axes: str
+) -> tuple[np.ndarray, np.ndarray]:
     """Similarity transformation from the derivative axes to [beta, p_s, r_s, phi_body]."""
-    a, th, ga = fc.alpha0, fc.theta0, fc.gamma0
     if axes == "body":
-        c, s = math.cos(a), math.sin(a)
-        T = np.array([[1, 0, 0, 0], [0, c, s, 0], [0, -s, c, 0], [0, 0, 0, 1.0]])
-    else:
-        # the stability-axis model's bank angle is that of the stability axes:
-        # phi_body = phi_stab * cos(gamma0) / cos(theta0)
-        T = np.diag([1.0, 1.0, 1.0, math.cos(ga) / math.cos(th)])
-    return T @ A @ np.linalg.inv(T), T @ B
+        c, s = np.cos(alpha0), np.sin(alpha0)
+        T = _eye(alpha0.size)
+        T[:, 1, 1], T[:, 1, 2], T[:, 2, 1], T[:, 2, 2] = c, s, -s, c
+        return T @ A @ np.linalg.inv(T), T @ B
+    # the stability-axis model's bank angle is that of the stability axes:
+    # phi_body = phi_stab * cos(gamma0) / cos(theta0), T = diag(1, 1, 1, k) (applied as
+    # scalings: T A T^-1 multiplies row 3 by k, then column 3 by 1/k)
+    k = np.cos(gamma0) / np.cos(alpha0 + gamma0)
+    A = A.copy()
+    A[:, 3, :] *= k[:, None]
+    A[:, :, 3] *= (1.0 / k)[:, None]
+    B = B.copy()
+    B[:, 3, :] *= k[:, None]
+    return A, B
+
+
+def lat_aero_stack(
+    d: dict, S: float, b: float, V: Any, qbar: Any, mass: Any, alpha0: Any, gamma0: Any, inertia: dict[str, Any]
+) -> StackedModel:
+    """The lateral models of the non-dimensional stability-axis set ``d`` at N points;
+    ``inertia`` holds the stability-axis Ixx, Izz, Ixz (scalars or arrays [N])."""
+    U = _points(V)
+    n = U.size
+    alpha0, gamma0 = _points(alpha0, n), _points(gamma0, n)
+    Y, L, N = lat_derivatives(d, mass, U, qbar * S, b, inertia["Ixx"], inertia["Izz"])
+    A, B = _lat_equations(U, U, 0.0, gamma0, Y, L, N, inertia)
+    A, B = _to_canonical_lat(A, B, alpha0, gamma0, "stability")
+    return StackedModel("lateral", A, B, U, alpha0, {}, gamma0=gamma0)
+
+
+def _inertia_dict(i: Inertia) -> dict[str, float]:
+    return {"Ixx": i.Ixx, "Iyy": i.Iyy, "Izz": i.Izz, "Ixz": i.Ixz}
 
 
 def _lat_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     d = fc.aero or {}
     assert ac.b is not None
-    m, U, qS, b = fc.mass, fc.V, fc.qbar * ac.S, ac.b
     inertia = _require(fc, ac, "the lateral aero set").rotated(fc.alpha0, "stability")
-    Y, L, N = lat_derivatives(d, m, U, qS, b, inertia.Ixx, inertia.Izz)
-    A, B = _lat_equations(fc, U, 0.0, fc.gamma0, Y, L, N, inertia)
-    A, B = _to_canonical_lat(fc, A, B, "stability")
+    stack = lat_aero_stack(d, ac.S, ac.b, fc.V, fc.qbar, fc.mass, fc.alpha0, fc.gamma0, _inertia_dict(inertia))
     notes: tuple[str, ...] = ()
     if fc.inertia is not None and fc.inertia.axes == "body":
         notes = ("body-axis inertias rotated into stability axes by the trim angle of attack",)
-    return LinearModel("lateral", A, B, LAT_STATES, ("aileron", "rudder"), U, fc.alpha0, fc.gamma0, "aero", notes)
+    return dataclasses.replace(stack.model(0), source="aero", assumptions=notes)
+
+
+def lat_dimensional_stack(
+    d: dict, V: Any, alpha0: Any, gamma0: Any, inertia: dict[str, Any] | None
+) -> StackedModel:
+    """The lateral models of the dimensional set ``d`` at N points; ``inertia`` (Ixx, Izz,
+    Ixz in the axes of the derivatives) when L, N are unprimed, None when primed."""
+    V = _points(V)
+    n = V.size
+    alpha0, gamma0 = _points(alpha0, n), _points(gamma0, n)
+    axes = d["axes"]
+    U0, W0, th0 = _trim_velocity(V, alpha0, gamma0, axes)
+    Y = (d["Y_v"], d["Y_p"], d["Y_r"], d.get("Y_da", 0.0), d.get("Y_dr", 0.0))
+    L = (d["L_beta"], d["L_p"], d["L_r"], d.get("L_da", 0.0), d.get("L_dr", 0.0))
+    N = (d["N_beta"], d["N_p"], d["N_r"], d.get("N_da", 0.0), d.get("N_dr", 0.0))
+    A, B = _lat_equations(V, U0, W0, th0, Y, L, N, inertia)
+    A, B = _to_canonical_lat(A, B, alpha0, gamma0, axes)
+    return StackedModel("lateral", A, B, V, alpha0, {}, gamma0=gamma0)
 
 
 def _lat_dimensional(ac: Aircraft, fc: FlightCondition) -> LinearModel:
     d = fc.dimensional or {}
     axes = d["axes"]
-    U0, W0, th0 = _trim_velocity(fc, axes)
-    Y = (d["Y_v"], d["Y_p"], d["Y_r"], d.get("Y_da", 0.0), d.get("Y_dr", 0.0))
-    L = (d["L_beta"], d["L_p"], d["L_r"], d.get("L_da", 0.0), d.get("L_dr", 0.0))
-    N = (d["N_beta"], d["N_p"], d["N_r"], d.get("N_da", 0.0), d.get("N_dr", 0.0))
     inertia = None
     notes: tuple[str, ...] = ()
     if not d.get("primed"):
-        inertia = _require(fc, ac, "unprimed L, N").rotated(fc.alpha0, axes)
+        inertia = _inertia_dict(_require(fc, ac, "unprimed L, N").rotated(fc.alpha0, axes))
         if fc.inertia is not None and fc.inertia.axes != axes:
             notes = (f"{fc.inertia.axes}-axis inertias rotated into {axes} axes by the trim angle of attack",)
-    A, B = _lat_equations(fc, U0, W0, th0, Y, L, N, inertia)
-    A, B = _to_canonical_lat(fc, A, B, axes)
-    return LinearModel(
-        "lateral", A, B, LAT_STATES, ("aileron", "rudder"), fc.V, fc.alpha0, fc.gamma0, f"dimensional/{axes}", notes
-    )
+    stack = lat_dimensional_stack(d, fc.V, fc.alpha0, fc.gamma0, inertia)
+    return dataclasses.replace(stack.model(0), source=f"dimensional/{axes}", assumptions=notes)
 
 
 # ------------------------------------------------------------------ state space
 
 
-def _state_space(fc: FlightCondition, axis: str) -> LinearModel:
-    """One axis of a ``state_space`` block: the whole coupled matrix, this axis's states first."""
+def state_space_stack(fc: FlightCondition, axis: str) -> tuple[StackedModel, list[str]]:
+    """One axis of a ``state_space`` block as a stack of one (the matrices hold the
+    condition's dynamic pressure, mass and inertias: they are the model of that condition
+    only), with its notes: the whole coupled matrix, this axis's states first."""
     ss = fc.state_space
     assert ss is not None
     A, B = internal_matrices(ss)
@@ -476,23 +610,29 @@ def _state_space(fc: FlightCondition, axis: str) -> LinearModel:
             f"kinematic states ({', '.join(kinematic)}) separated out: nothing in flat-earth dynamics "
             f"depends on them; without them the other roots move by {shift:.1e} 1/s"
         )
-    derivs: dict[str, float] = {}
+    A, B, V = A[None], B[None], _points(fc.V)
+    derivs: dict[str, np.ndarray] = {}
     if axis == "longitudinal":
         # steady manoeuvres need the alpha and q rows only: with alpha_dot = q_dot = 0 the
         # rows give the normal-force and moment balances exactly (alpha_dot terms drop out)
-        V = fc.V
         a, q, de = states.index("alpha"), states.index("q"), 0
         derivs = {
-            "Za": V * A[a, a],
-            "Zq": V * (A[a, q] - 1.0),
-            "Zde": V * B[a, de],
-            "Ma": A[q, a],
-            "Mq": A[q, q],
-            "Mde": B[q, de],
+            "Za": V * A[:, a, a],
+            "Zq": V * (A[:, a, q] - 1.0),
+            "Zde": V * B[:, a, de],
+            "Ma": A[:, q, a],
+            "Mq": A[:, q, q],
+            "Mde": B[:, q, de],
         }
-    return LinearModel(
-        axis, A, B, states, inputs, fc.V, fc.alpha0, fc.gamma0, "state_space", tuple(notes), derivs, foreign
+    stack = StackedModel(
+        axis, A, B, V, _points(fc.alpha0), derivs, states, inputs, _points(fc.gamma0), foreign
     )
+    return stack, notes
+
+
+def _state_space(fc: FlightCondition, axis: str) -> LinearModel:
+    stack, notes = state_space_stack(fc, axis)
+    return dataclasses.replace(stack.model(0), source="state_space", assumptions=tuple(notes))
 
 
 def longitudinal(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:

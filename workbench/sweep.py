@@ -144,9 +144,22 @@ def make_grid(varies: list[Vary]) -> Grid:
     return grid
 
 
-def sweep_condition(ac: Aircraft, cid: str, bare: bool = False) -> FlightCondition:
+def _one_axis(ac: Aircraft, cid: str, missing: str) -> InputError:
+    return InputError(
+        f"a sweep needs both axes' derivatives; this condition has no {missing} set",
+        file=ac.path or ac.id,
+        condition=cid,
+        key="--condition",
+    )
+
+
+def sweep_condition(
+    ac: Aircraft, cid: str, bare: bool = False, grid: Grid | None = None, cg_ref: float | None = None
+) -> FlightCondition:
     """The condition ``cid`` of ``ac`` in the non-dimensional form a sweep re-scales
     (dimensional derivatives converted at the condition, ``workbench.nondimensional``).
+    A state-space condition is held as it is, for a ``grid`` of its own point only (any
+    other grid, or none given, is refused with the reason).
 
     The batched models have no loop states, so a condition with ``sas`` loops is refused
     unless ``bare`` asks for the airframe with its loops open (said in the assumptions)."""
@@ -164,26 +177,19 @@ def sweep_condition(ac: Aircraft, cid: str, bare: bool = False) -> FlightConditi
         fc = dataclasses.replace(
             fc, sas=None, derivation=(*fc.derivation, f"bare airframe: the condition's loops ({names}) are open")
         )
-    if fc.aero is None and fc.state_space is not None:
-        alt = [c.id for c in ac.conditions if c.aero is not None or c.dimensional is not None]
-        hint = f"; conditions of this file with derivatives: {', '.join(alt)}" if alt else ""
-        raise InputError(
-            f"condition {cid!r} gives a state_space block, which holds its dynamic pressure, mass and inertias and "
-            f"cannot be re-scaled to other speeds, altitudes or weights; a sweep needs derivatives{hint}",
-            file=ac.path or ac.id,
-            key="--condition",
-        )
-    if ac.cbar is None or ac.b is None:
-        raise InputError("a sweep needs geometry.cbar and geometry.b", file=ac.path or ac.id, key="geometry")
     axes = (("longitudinal", fc.has_longitudinal), ("lateral", fc.has_lateral))
     missing = [axis for axis, given in axes if not given]
+    if fc.aero is None and fc.state_space is not None:
+        off = _off_condition(fc, grid, cg_ref) if grid is not None else None
+        if off is None or off:
+            raise _state_space_refusal(ac, fc, off)
+        if missing:
+            raise _one_axis(ac, cid, missing[0])
+        return fc
+    if ac.cbar is None or ac.b is None:
+        raise InputError("a sweep needs geometry.cbar and geometry.b", file=ac.path or ac.id, key="geometry")
     if missing:
-        raise InputError(
-            f"a sweep needs both axes' derivatives; this condition has no {missing[0]} set",
-            file=ac.path or ac.id,
-            condition=cid,
-            key="--condition",
-        )
+        raise _one_axis(ac, cid, missing[0])
     if fc.aero is None:
         from .nondimensional import converted_condition
 
@@ -208,6 +214,9 @@ class Points:
     gamma0: float
     aero: dict[str, np.ndarray] = field(default_factory=dict)
     inertia: dict[str, np.ndarray] = field(default_factory=dict)  # stability axes: Ixx, Iyy, Izz, Ixz
+    CL: np.ndarray | None = None  # trim lift coefficient
+    condition: FlightCondition | None = None  # the condition the points are anchored to (as held: aero)
+    given: FlightCondition | None = None  # that condition as the file gives it (aero, dimensional or state space)
 
     @property
     def size(self) -> int:
@@ -246,54 +255,130 @@ def _cg_shift(d: dict[str, np.ndarray], dh: np.ndarray, e: np.ndarray) -> dict[s
 
 
 def _inertia(fc: FlightCondition, alpha: np.ndarray, scale: np.ndarray) -> dict[str, np.ndarray]:
-    """Stability-axis inertias at trim angle of attack ``alpha``, scaled by ``scale``."""
-    i = fc.inertia
-    assert i is not None
-    body = i if i.axes == "body" else i.rotated(fc.alpha0, "body")
-    c, s = np.cos(alpha), np.sin(alpha)
-    ixx = body.Ixx * c * c + body.Izz * s * s - body.Ixz * 2 * s * c
-    izz = body.Ixx * s * s + body.Izz * c * c + body.Ixz * 2 * s * c
-    ixz = 0.5 * (body.Ixx - body.Izz) * 2 * s * c + body.Ixz * (c * c - s * s)
-    if i.axes == "stability":  # exactly the given values at the condition's own trim
-        same = alpha == fc.alpha0
-        ixx, izz, ixz = (np.where(same, v0, v) for v0, v in ((i.Ixx, ixx), (i.Izz, izz), (i.Ixz, ixz)))
-    return {"Ixx": ixx * scale, "Iyy": np.full_like(alpha, body.Iyy) * scale, "Izz": izz * scale, "Ixz": ixz * scale}
+    """Stability-axis inertias at trim angle of attack ``alpha``: the condition's own
+    stability-axis inertias (as given, or rotated from the body axes by its alpha0) rotated
+    about y by ``alpha - alpha0`` and scaled by ``scale``, so that at the condition's own
+    trim they are exactly the ones its single-condition model uses."""
+    if fc.inertia is None:  # a state space without inertias: nothing of the sweep's needs them
+        nan = np.full_like(alpha, np.nan)
+        return {"Ixx": nan, "Iyy": nan, "Izz": nan, "Ixz": nan}
+    i = fc.inertia.rotated(fc.alpha0, "stability")
+    d = alpha - fc.alpha0
+    c, s = np.cos(d), np.sin(d)
+    ixx = i.Ixx * c * c + i.Izz * s * s - i.Ixz * 2 * s * c
+    izz = i.Ixx * s * s + i.Izz * c * c + i.Ixz * 2 * s * c
+    ixz = 0.5 * (i.Ixx - i.Izz) * 2 * s * c + i.Ixz * (c * c - s * s)
+    return {"Ixx": ixx * scale, "Iyy": np.full_like(alpha, i.Iyy) * scale, "Izz": izz * scale, "Ixz": ixz * scale}
+
+
+def given_condition(ac: Aircraft, fc: FlightCondition) -> FlightCondition:
+    """The condition ``fc`` (as :func:`sweep_condition` holds it) as the file gives it: the
+    dimensional condition of the same id when ``fc`` is its converted set, else ``fc``."""
+    if fc.aero is not None and fc.dimensional is None:
+        own = next((c for c in ac.conditions if c.id == fc.id), None)
+        if own is not None and own.dimensional is not None and own.aero is None:
+            return own
+    return fc
+
+
+def _off_condition(fc: FlightCondition, grid: Grid, cg_ref: float | None) -> list[str]:
+    """The --vary quantities that leave the condition's own point (N > 1, or a value other
+    than the condition's; 1e-12 relative allows for the rounding of a unit conversion)."""
+    own = {"speed": fc.V, "altitude": fc.altitude, "weight": fc.weight, "cg": cg_ref or 0.0}
+    same = lambda x, x0: abs(x - x0) <= 1e-12 * abs(x0)  # noqa: E731
+    return [v.name for v in grid.varies if v.n != 1 or not (same(v.start, own[v.name]) and same(v.stop, own[v.name]))]
+
+
+def _state_space_refusal(ac: Aircraft, fc: FlightCondition, off: list[str] | None) -> InputError:
+    alt = [c.id for c in ac.conditions if c.aero is not None or c.dimensional is not None]
+    hint = f"; conditions of this file with derivatives: {', '.join(alt)}" if alt else ""
+    own = (
+        f"speed={fc.V!r}ft/s:{fc.V!r}ft/s:1, altitude={fc.altitude!r}ft:{fc.altitude!r}ft:1, "
+        f"weight={fc.weight!r}lbf:{fc.weight!r}lbf:1"
+    )
+    varied = f" ({', '.join(off)} leave it)" if off else ""
+    return InputError(
+        f"condition {fc.id!r} gives a state_space block, which holds its dynamic pressure, mass and inertias and "
+        f"cannot be re-scaled to other speeds, altitudes or weights; a sweep of it evaluates its own point only "
+        f"({own}){varied}, elsewhere a sweep needs derivatives{hint}",
+        file=ac.path or ac.id,
+        key="--condition",
+    )
 
 
 def points(ac: Aircraft, fc: FlightCondition, grid: Grid, index: np.ndarray, cg_ref: float | None) -> Points:
-    """The re-scaled flight conditions of the grid points ``index``."""
+    """The flight conditions of the grid points ``index``, anchored to the condition ``fc``
+    (as :func:`sweep_condition` holds it): at its own speed, altitude and weight every
+    quantity is the condition's own; away from it the differences follow the small-change
+    rules of the module docstring."""
+    given = given_condition(ac, fc)
     coords = grid.coordinates(index)
     n = index.size
+    if fc.state_space is not None:
+        off = _off_condition(fc, grid, cg_ref)
+        if off:
+            raise _state_space_refusal(ac, fc, off)
+        coords = {}  # the condition's own values, exactly
     V = coords.get("speed", np.full(n, fc.V))
     h = coords.get("altitude", np.full(n, fc.altitude))
     W = coords.get("weight", np.full(n, fc.weight))
     dh = coords["cg"] - (cg_ref or 0.0) if "cg" in coords else np.zeros(n)
-    rho, a = _isa(h)
-    qbar = 0.5 * rho * V * V
-    d0 = fc.aero or {}
-    CL = W * math.cos(fc.gamma0) / (qbar * ac.S)
-    dCL = CL - d0["CL"]
-    aero = {k: np.full(n, v) for k, v in d0.items()}
-    aero["CL"] = CL
-    aero["CD"] = d0["CD"] + dCL * d0["CD_alpha"] / d0["CL_alpha"]
-    alpha = fc.alpha0 + dCL / d0["CL_alpha"]
-    assert ac.cbar is not None and ac.b is not None
-    if "cg" in coords:
-        aero = _cg_shift(aero, dh, dh * ac.cbar / ac.b)
-    mass = W / G0
+    rho_isa, a = _isa(h)
+    own = isa(float(fc.altitude))
+    ratio = rho_isa / own.rho  # 1 at the condition's altitude: a given qbar or density is kept
+    rho = fc.rho * ratio
+    qbar = fc.qbar * ratio * (V / fc.V) ** 2
+    mach = fc.mach * (V / fc.V) * (own.a / a)
+    mass = fc.mass * (W / fc.weight)
+    cos_g = math.cos(fc.gamma0)
+    # the change of trim lift, one formula at both ends: exactly 0 at the condition's own point
+    dCL = W * cos_g / (qbar * ac.S) - fc.weight * cos_g / (fc.qbar * ac.S)
+    d0 = fc.aero
+    aero: dict[str, np.ndarray] = {}
+    if d0 is None:  # a state space: the trim of the file, CL as the weight gives it
+        CL = fc.weight * cos_g / (fc.qbar * ac.S) + dCL
+        alpha = np.full(n, fc.alpha0)
+    else:
+        aero = {k: np.full(n, v) for k, v in d0.items()}
+        aero["CL"] = CL = d0["CL"] + dCL
+        aero["CD"] = d0["CD"] + dCL * d0["CD_alpha"] / d0["CL_alpha"]
+        alpha = fc.alpha0 + dCL / d0["CL_alpha"]
+        if "cg" in coords:
+            assert ac.cbar is not None and ac.b is not None
+            aero = _cg_shift(aero, dh, dh * ac.cbar / ac.b)
     inertia = _inertia(fc, alpha, mass / fc.mass)
-    return Points(index, V, h, W, dh, rho, V / a, qbar, mass, alpha, fc.gamma0, aero, inertia)
+    return Points(index, V, h, W, dh, rho, mach, qbar, mass, alpha, fc.gamma0, aero, inertia, CL, fc, given)
 
 
-def assumptions(grid: Grid, cg_ref: float | None, fc: FlightCondition | None = None) -> list[str]:
+def assumptions(
+    grid: Grid, cg_ref: float | None, fc: FlightCondition | None = None, ac: Aircraft | None = None
+) -> list[str]:
+    given = given_condition(ac, fc) if ac is not None and fc is not None else fc
+    if fc is not None and fc.state_space is not None:
+        return [
+            "the condition's state-space matrices (its own dynamic pressure, mass and inertias): "
+            "evaluated at its own point only",
+            *fc.derivation,
+        ]
     out = [
-        "non-dimensional derivatives of the condition held at every point; ISA atmosphere",
+        "anchored to the condition: at its own speed, altitude and weight every quantity is the condition's "
+        "(qbar, Mach, alpha, CL, CD, inertias as the file gives them); away from it the differences follow "
+        "small-change rules",
+        "non-dimensional derivatives of the condition held at every point",
         *(fc.derivation if fc is not None else ()),
-        "trim CL = W cos(gamma0)/(qbar S); alpha = alpha0 + (CL - CL0)/CL_alpha; "
-        "CD = CD0 + (CL - CL0) CD_alpha/CL_alpha",
-        "inertias scale with the mass (radii of gyration held), rotated into the stability axes of each trim alpha",
+        "ISA ratios: qbar = qbar_c (rho/rho_c) (V/V_c)^2, Mach = Mach_c (V/V_c) (a_c/a)",
+        "trim dCL = W cos(gamma0)/(qbar S) - W_c cos(gamma0)/(qbar_c S); CL = CL_c + dCL; "
+        "alpha = alpha_c + dCL/CL_alpha; CD = CD_c + dCL CD_alpha/CL_alpha",
+        "mass and inertias scale with the weight (radii of gyration held); the condition's stability-axis "
+        "inertias rotated by alpha - alpha_c",
         "Mach derivatives use the Mach number of each point",
     ]
+    if given is not None and given.dimensional is not None:
+        out.append(
+            "model at a point: the condition's dimensional model plus the change of the non-dimensional models "
+            "from the condition to the point (A = A_dim + A_nd(point) - A_nd(condition), likewise B): "
+            "exactly the dimensional model at the condition's own point"
+        )
     if any(v.name == "cg" for v in grid.varies):
         out.append(
             f"cg shift from {cg_ref:g} cbar along the stability x axis: derivatives transferred by rigid-body "

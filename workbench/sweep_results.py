@@ -166,7 +166,7 @@ def sweep_document(job: SweepJob, res: SweepResult, catalogue: Catalogue, skippe
             for v in grid.varies
         ],
         "points": grid.size,
-        "assumptions": assumptions(grid, job.cg_ref, fc),
+        "assumptions": assumptions(grid, job.cg_ref, fc, job.aircraft),
         "requirements": reqs,
         "not_swept": skipped,
     }
