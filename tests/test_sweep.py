@@ -69,51 +69,44 @@ def _condition(raw: dict, cid: str) -> dict:
 
 def _consistent_file(tmp_path: Path, aid: str, cid: str, scale=(0.0, 0.0, 1.0)) -> tuple[Path, dict]:
     """A copy of the aircraft file whose condition ``cid`` is what the sweep makes of the
-    original at speed + dV, altitude + dh, weight * k (ISA, trim CL, the stated trim rules),
-    written as an ordinary condition for `workbench check`. Returns the file and the point."""
+    original at speed + dV, altitude + dh, weight * k by the documented small-change rules
+    (anchored to the condition: ISA ratios on its qbar and Mach, the change of trim CL, the
+    condition's stability-axis inertias rotated by the change of alpha), written as an
+    ordinary condition for `workbench check`. At the condition's own point that is the
+    file itself. Returns the file and the point."""
     ac = _load(aid, tmp_path)
     fc = ac.condition(cid)
     raw = _raw(aid)
     c = _condition(raw, cid)
+    if scale == (0.0, 0.0, 1.0):
+        path = tmp_path / f"{aid.removesuffix('+')}.yaml"
+        path.write_text(yaml.safe_dump(raw, sort_keys=False))
+        return path, {"speed": fc.V, "altitude": fc.altitude, "weight": fc.weight}
     if fc.dimensional is not None:
-        if scale == (0.0, 0.0, 1.0):
-            return _dimensional_file(tmp_path, aid, raw, c, fc)
-        fc = sweep_condition(ac, cid)  # off the condition the sweep holds the converted set
+        fc = sweep_condition(ac, cid)  # off the condition the sweep re-scales the converted set
         del c["dimensional"]
         c["aero"] = dict(fc.aero)
     dV, dh, k = scale
     V, h, W = fc.V + dV, fc.altitude + dh, fc.weight * k
-    q = 0.5 * isa(h).rho * V * V
+    ratio = isa(h).rho / isa(fc.altitude).rho
+    q = fc.qbar * ratio * (V / fc.V) ** 2
     aero = dict(fc.aero)
-    CL = W * math.cos(fc.gamma0) / (q * ac.S)
-    dCL = CL - aero["CL"]
+    dCL = W * math.cos(fc.gamma0) / (q * ac.S) - fc.weight * math.cos(fc.gamma0) / (fc.qbar * ac.S)
     alpha = fc.alpha0 + dCL / aero["CL_alpha"]
-    body = fc.inertia.rotated(fc.alpha0, "body")
+    # the condition's stability-axis inertias rotated about y by alpha - alpha0
+    st = fc.inertia.rotated(fc.alpha0, "stability").rotated(fc.alpha0 - alpha, "body")
     c.update(altitude=f"{h!r} ft", speed=f"{V!r} ft/s", weight=f"{W!r} lbf")
-    c.pop("qbar", None)
-    c.pop("mach", None)
+    c["qbar"] = f"{q!r} lbf/ft^2"
+    c["mach"] = repr(fc.mach * (V / fc.V) * isa(fc.altitude).a / isa(h).a)
     c.pop("mass", None)
     c["trim"] = {"alpha": f"{math.degrees(alpha)!r} deg", "gamma": f"{math.degrees(fc.gamma0)!r} deg"}
     m = W / fc.weight  # radii of gyration held
-    c["inertia"] = {"axes": "body"} | {
-        k: f"{getattr(body, k) * m!r} slug*ft^2" for k in ("Ixx", "Iyy", "Izz", "Ixz")
-    }
-    c["aero"]["CL"] = CL
+    c["inertia"] = {"axes": "stability"} | {k: f"{getattr(st, k) * m!r} slug*ft^2" for k in ("Ixx", "Iyy", "Izz", "Ixz")}
+    c["aero"]["CL"] = aero["CL"] + dCL
     c["aero"]["CD"] = aero["CD"] + dCL * aero["CD_alpha"] / aero["CL_alpha"]
     path = tmp_path / f"{aid.removesuffix('+')}.yaml"
     path.write_text(yaml.safe_dump(raw, sort_keys=False))
     return path, {"speed": V, "altitude": h, "weight": W}
-
-
-def _dimensional_file(tmp_path: Path, aid: str, raw: dict, c: dict, fc) -> tuple[Path, dict]:
-    """At its own speed, altitude and weight a dimensional condition converted at the ISA
-    dynamic pressure and Mach number (the sweep's) is what the sweep evaluates: the
-    condition with ``qbar`` and ``mach`` left to the ISA, its dimensional data unchanged."""
-    c.pop("qbar", None)
-    c.pop("mach", None)
-    path = tmp_path / f"{aid.removesuffix('+')}.yaml"
-    path.write_text(yaml.safe_dump(raw, sort_keys=False))
-    return path, {"speed": fc.V, "altitude": fc.altitude, "weight": fc.weight}
 
 
 def _run(args: list[str], capsys) -> tuple[int, str, str]:
@@ -124,8 +117,8 @@ def _run(args: list[str], capsys) -> tuple[int, str, str]:
 
 @pytest.mark.parametrize("aid,cid", CASES)
 def test_point_equals_check(tmp_path, capsys, aid, cid):
-    """A one-point sweep at the condition gives exactly check's findings: status, Level,
-    metric value and margin, as written in the JSON documents."""
+    """A one-point sweep at the condition's own point gives exactly check's findings of the
+    file as given: status, Level, metric value and margin, as written in the JSON documents."""
     path, pt = _consistent_file(tmp_path, aid, cid)
     assert _run(["check", str(path), "--json", str(tmp_path / "check.json")], capsys)[0] == 0
     varies = [f"{n}={pt[n]!r}:{pt[n]!r}:1" for n in ("speed", "altitude", "weight")]
@@ -171,7 +164,10 @@ def _per_point(aid: str, cid: str, path: Path, pt: dict, tmp_path: Path) -> tupl
 @pytest.mark.parametrize("aid,cid", CASES)
 def test_off_condition_point_equals_written_condition(tmp_path, aid, cid):
     """Away from the condition (faster, higher, 10 % heavier) the sweep point is the
-    condition the documented rules give, written out and checked one by one."""
+    condition the documented rules give, written out and checked one by one. (A dimensional
+    condition is written as its converted set at the point: the conversion is exact at the
+    condition, so the sweep's A_dim - A_nd(condition) term is rounding here;
+    test_one_engine checks that rule itself.)"""
     path, pt = _consistent_file(tmp_path, aid, cid, (20.0, 2000.0, 1.1))
     findings, check = _per_point(aid, cid, path, pt, tmp_path)
     n_eval = 0
@@ -190,20 +186,15 @@ def test_off_condition_point_equals_written_condition(tmp_path, aid, cid):
 
 
 def test_stacked_models_equal_linear_model():
-    """Stacked matrices equal linear_model's of the same condition, entry for entry."""
+    """At the condition's own point the stacked matrices are linear_model's of the
+    condition, bit for bit (one builder; check is the stack of one)."""
     ac = load_aircraft(embedded_path("navion"))
     fc = sweep_condition(ac, "nominal-ND")
-    q = 0.5 * isa(fc.altitude).rho * fc.V**2
-    import dataclasses
-
-    aero = dict(fc.aero, CL=fc.weight / (q * ac.S))
-    fc2 = dataclasses.replace(fc, aero=aero, qbar=q, rho=isa(fc.altitude).rho, mach=fc.V / isa(fc.altitude).a)
     grid = make_grid([Vary("speed", fc.V, fc.V, 1)])
-    P = points(ac, fc2, grid, np.arange(1), None)
+    P = points(ac, fc, grid, np.arange(1), None)
     for stacked, single in ((stacked_longitudinal, longitudinal), (stacked_lateral, lateral)):
-        s, m = stacked(ac, P), single(ac, fc2)
-        np.testing.assert_allclose(s.A[0], m.A, rtol=1e-14, atol=1e-300)
-        np.testing.assert_allclose(s.B[0], m.B, rtol=1e-14, atol=1e-300)
+        s, m = stacked(ac, P), single(ac, fc)
+        assert np.array_equal(s.A[0], m.A) and np.array_equal(s.B[0], m.B)
 
 
 def test_cg_shift_formulas(tmp_path):
@@ -383,22 +374,16 @@ def test_converted_condition_stated_in_assumptions(tmp_path, capsys):
 
 
 def test_stacked_models_equal_linear_model_converted():
-    """The stacked models of a converted condition (with its CD_q) at the condition's own
-    trim equal linear_model's of the dimensional data."""
+    """A converted condition (with its CD_q) at its own point: the stacked models are
+    linear_model's of the dimensional data, bit for bit (the condition's own model plus a
+    change of the non-dimensional models that is exactly zero there)."""
     ac = load_aircraft(embedded_path("boeing-747-100"))
     fc = sweep_condition(ac, "FC2")
     assert fc.aero is not None and fc.aero["CD_q"] > 0.1
     P = points(ac, fc, make_grid([Vary("speed", fc.V, fc.V, 1)]), np.arange(1), None)
-    q = P.qbar[0]
-    import dataclasses
-
-    fc2 = dataclasses.replace(ac.condition("FC2"), qbar=q, rho=P.rho[0], mach=P.mach[0])
-    fc2 = sweep_condition(dataclasses.replace(ac, conditions=(fc2,)), "FC2")  # converted at the ISA qbar
-    P = points(ac, fc2, make_grid([Vary("speed", fc.V, fc.V, 1)]), np.arange(1), None)
     for stacked, single in ((stacked_longitudinal, longitudinal), (stacked_lateral, lateral)):
         s, m = stacked(ac, P), single(ac, ac.condition("FC2"))
-        np.testing.assert_allclose(s.A[0], m.A, rtol=1e-9, atol=1e-12 * np.abs(m.A).max())
-        np.testing.assert_allclose(s.B[0], m.B, rtol=1e-9, atol=1e-12 * np.abs(m.B).max())
+        assert np.array_equal(s.A[0], m.A) and np.array_equal(s.B[0], m.B)
 
 
 def test_parse_vary_units():

@@ -19,8 +19,8 @@ the condition:
 2. primed ``L'``, ``N'`` are un-primed with the inertias of their axes,
    ``[L, N] = [[1, -Ixz/Ixx], [-Ixz/Izz, 1]] [L', N']`` (the definition of the primed
    derivatives in CR-2144, inverted), and the physical moments ``Ixx L``, ``Izz N`` rotated;
-3. the workbench's own non-dimensional -> dimensional formulas (``linear_model._lon_aero``
-   and ``_lat_aero``: the dimensional stability derivatives of Roskam, *Airplane Flight
+3. the workbench's own non-dimensional -> dimensional formulas (``linear_model.lon_aero_stack``
+   and ``lat_aero_stack``: the dimensional stability derivatives of Roskam, *Airplane Flight
    Dynamics* Part I, ch. 5, and Etkin & Reid ch. 4) are inverted term by term.
 
 What the dimensional set does not determine, and is therefore assumed (stated in every
@@ -145,7 +145,7 @@ def _unrepresentable(ac: Aircraft, fc: FlightCondition, s: dict[str, float]) -> 
 
 
 def _lon_aero(ac: Aircraft, fc: FlightCondition) -> dict[str, float]:
-    """Invert ``linear_model._lon_aero`` at the condition."""
+    """Invert ``linear_model.lon_aero_stack`` at the condition."""
     d = fc.dimensional or {}
     s = _stability_lon(d, fc)
     _unrepresentable(ac, fc, s)
@@ -198,7 +198,7 @@ def _to_stability_rates(R: np.ndarray, row: np.ndarray) -> np.ndarray:
 
 
 def _lat_aero(ac: Aircraft, fc: FlightCondition) -> dict[str, float]:
-    """Invert ``linear_model._lat_aero`` at the condition."""
+    """Invert ``linear_model.lat_aero_stack`` at the condition."""
     d = fc.dimensional or {}
     R = _rotation(fc, d["axes"])
     m, U, qS = fc.mass, fc.V, fc.qbar * ac.S

@@ -1,17 +1,24 @@
 """Envelope sweeps: one flight condition re-scaled over a Cartesian grid of speed, altitude,
 weight and centre of gravity, as stacked linear models.
 
-The non-dimensional derivatives of the condition (``aero``, stability axes) are held; at
-every grid point the ISA atmosphere (``workbench.atmosphere``) gives density and speed of
-sound, and from them the dynamic pressure, the Mach number and the trim lift coefficient
-``CL = W cos(gamma0) / (qbar S)``. The rest of the trim follows from the derivatives
-(small changes about the condition's trim, stated in every result):
+A sweep is anchored to its condition: at the condition's own speed, altitude and weight
+every quantity (alpha, CL, CD, inertias, qbar, Mach, density) is exactly the condition's,
+as the file gives it, so that the point is the condition ``workbench check`` evaluates
+(the same models, ``linear_model``'s builders over a stack of one). Away from it the
+non-dimensional derivatives of the condition (``aero``, stability axes) are held and the
+small-change rules below apply to the *differences* from the condition (stated in every
+result; subscript c is the condition):
 
-- angle of attack ``alpha = alpha0 + (CL - CL0) / CL_alpha``;
-- drag ``CD = CD0 + (CL - CL0) CD_alpha / CL_alpha`` (the polar the derivatives imply);
-- inertias scale with the mass (radii of gyration held); body-axis inertias are rotated
-  into the stability axes of the new trim angle of attack (stability-axis ones are first
-  rotated back to body axes by the condition's alpha0);
+- ISA ratios: ``qbar = qbar_c (rho/rho_c) (V/V_c)^2``, ``Mach = Mach_c (V/V_c) (a_c/a)``
+  (``workbench.atmosphere``), so a given qbar or Mach that differs from the ISA is honoured;
+- the change of trim lift, one formula at both ends, ``dCL = W cos(gamma0)/(qbar S) -
+  W_c cos(gamma0)/(qbar_c S)`` (exactly 0 at the own point, whatever the given CL),
+  ``CL = CL_c + dCL``;
+- angle of attack ``alpha = alpha_c + dCL / CL_alpha``;
+- drag ``CD = CD_c + dCL CD_alpha / CL_alpha`` (the polar the derivatives imply);
+- mass and inertias scale with the weight (radii of gyration held); the condition's
+  stability-axis inertias (given, or rotated from the body axes by alpha_c) are rotated
+  about y by ``alpha - alpha_c``;
 - Mach derivatives (``CL_M``, ``CD_M``, ``Cm_M``) use the Mach number of the point.
 
 A ``cg`` axis moves the moment reference along the stability x axis from the condition's
@@ -33,11 +40,18 @@ moments and of the flow at the old reference point (alpha there is
 
 Assumptions of the transfer: the shift is along the stability x axis (the drag's moment
 arm is zero), the elevator re-trims (Cm = 0 at every point), the inertias are unchanged by
-the shift. Dimensional derivatives (CR-2144 tables) hold the dynamic pressure, mass and
-inertias of their condition inside every number: they are first converted, at the
-condition, to the equivalent stability-axis non-dimensional set
-(``workbench.nondimensional``, whose assumptions join the results'), which is then held.
-A ``state_space`` block cannot be re-scaled and is refused with the reason.
+the shift.
+
+Dimensional derivatives (CR-2144 tables) hold the dynamic pressure, mass and inertias of
+their condition inside every number: they are converted, at the condition, to the
+equivalent stability-axis non-dimensional set (``workbench.nondimensional``, whose
+assumptions join the results'), which is held as above; the model at a point is the
+condition's own dimensional model plus the change of the non-dimensional models from the
+condition to the point (``sweep_models``), so at the own point it is the dimensional model
+itself. A ``state_space`` block cannot be re-scaled: a sweep of it evaluates its own point
+only (every ``--vary`` START = STOP at the condition's value, N = 1), any other grid is
+refused with the reason. A condition with ``sas`` loops is swept as its bare airframe
+(``--bare``) or refused.
 """
 
 from __future__ import annotations
@@ -51,7 +65,7 @@ import numpy as np
 from .aircraft import Aircraft, FlightCondition
 from .atmosphere import isa
 from .errors import InputError, WorkbenchError
-from .units import G0, UnitParseError, to_internal
+from .units import UnitParseError, to_internal
 
 __all__ = ["Vary", "SweepError", "parse_vary", "Grid", "make_grid", "Points", "points", "VARY_UNITS", "sweep_condition"]
 
@@ -212,11 +226,11 @@ class Points:
     mass: np.ndarray
     alpha0: np.ndarray
     gamma0: float
+    CL: np.ndarray  # trim lift coefficient
+    condition: FlightCondition  # the condition the points are anchored to, as the sweep holds it
+    given: FlightCondition  # that condition as the file gives it (aero, dimensional or state space)
     aero: dict[str, np.ndarray] = field(default_factory=dict)
     inertia: dict[str, np.ndarray] = field(default_factory=dict)  # stability axes: Ixx, Iyy, Izz, Ixz
-    CL: np.ndarray | None = None  # trim lift coefficient
-    condition: FlightCondition | None = None  # the condition the points are anchored to (as held: aero)
-    given: FlightCondition | None = None  # that condition as the file gives it (aero, dimensional or state space)
 
     @property
     def size(self) -> int:
@@ -347,7 +361,7 @@ def points(ac: Aircraft, fc: FlightCondition, grid: Grid, index: np.ndarray, cg_
             assert ac.cbar is not None and ac.b is not None
             aero = _cg_shift(aero, dh, dh * ac.cbar / ac.b)
     inertia = _inertia(fc, alpha, mass / fc.mass)
-    return Points(index, V, h, W, dh, rho, mach, qbar, mass, alpha, fc.gamma0, aero, inertia, CL, fc, given)
+    return Points(index, V, h, W, dh, rho, mach, qbar, mass, alpha, fc.gamma0, CL, fc, given, aero, inertia)
 
 
 def assumptions(

@@ -115,7 +115,7 @@ def _flight(P: Points) -> dict[str, np.ndarray]:
         "mach": P.mach,
         "qbar": P.qbar,
         "equivalent_airspeed": P.V * np.sqrt(P.rho / RHO0),
-        "CL": P.CL if P.CL is not None else P.aero["CL"],
+        "CL": P.CL,
         "alpha": np.degrees(P.alpha0),
     }
 
