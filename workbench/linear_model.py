@@ -15,6 +15,13 @@ Body-axis models are transformed into these states by a similarity transformatio
 (eigenvalues are unchanged); inertias given in body axes are rotated into the axes of
 the derivatives before use — forgetting this makes the 747's Dutch-roll damping 35 %
 low (aircraft-data.md, section 2).
+
+Every form is built once, array-first: ``lon_aero_stack``, ``lat_aero_stack``,
+``lon_dimensional_stack``, ``lat_dimensional_stack`` and ``state_space_stack`` give a
+:class:`StackedModel` (``A[N, n, n]``, ``B[N, n, m]``) from per-point [N] arrays (or
+scalars). :func:`longitudinal` and :func:`lateral` of one condition are N = 1 of them
+(with the source, assumptions and thrust input a :class:`LinearModel` carries); a sweep
+(``sweep_models``) calls the same builders over its points.
 """
 
 from __future__ import annotations
@@ -237,7 +244,7 @@ class ModelError(ValueError):
     """The derivatives do not give a usable model (e.g. singular mass matrix)."""
 
 
-def _points(x: Any, n: int | None = None) -> np.ndarray:
+def _per_point(x: Any, n: int | None = None) -> np.ndarray:
     """``x`` as a per-point array [N] (a scalar of one condition is the stack of one)."""
     a = np.atleast_1d(np.asarray(x, dtype=float))
     return a if n is None or a.size == n else np.broadcast_to(a, (n,)).copy()
@@ -348,13 +355,13 @@ def lon_aero_stack(
 ) -> tuple[StackedModel, np.ndarray]:
     """(the longitudinal models, their mass matrices E[N, 4, 4]) of the non-dimensional
     stability-axis set ``d`` at N points: every argument a scalar or an array [N]."""
-    U = _points(V)
+    U = _per_point(V)
     n = U.size
     k = lon_derivatives(d, mass, U, qbar * S, cbar, Iyy, mach, weight, gamma0)
     zero = np.zeros(n)
     Xu, Xa, Xq, Zu, Za, Zad, Zq = (k[name] + zero for name in ("Xu", "Xa", "Xq", "Zu", "Za", "Zad", "Zq"))
     Mu, Ma, Mad, Mq, Xde, Zde, Mde = (k[name] + zero for name in ("Mu", "Ma", "Mad", "Mq", "Xde", "Zde", "Mde"))
-    th1 = _points(gamma0, n)  # stability axes: the x axis is along the trim velocity
+    th1 = _per_point(gamma0, n)  # stability axes: the x axis is along the trim velocity
     A = np.zeros((n, 4, 4))
     A[:, 0] = np.stack([Xu, Xa, Xq, -G0 * np.cos(th1)], axis=1)
     A[:, 1] = np.stack([Zu, Za, U + Zq, -G0 * np.sin(th1)], axis=1)
@@ -366,7 +373,7 @@ def lon_aero_stack(
     E[:, 2, 1] = -Mad
     A, B = _solve(E, A, B)
     derivs = {"Za": Za, "Zq": Zq, "Zde": Zde, "Ma": Ma, "Mq": Mq, "Mde": Mde}
-    return StackedModel("longitudinal", A, B, U, _points(alpha0, n), derivs, gamma0=th1), E
+    return StackedModel("longitudinal", A, B, U, _per_point(alpha0, n), derivs, gamma0=th1), E
 
 
 def _lon_aero(ac: Aircraft, fc: FlightCondition) -> LinearModel:
@@ -419,9 +426,9 @@ def lon_dimensional_stack(
     """(the longitudinal models in canonical states, their mass matrices E in the
     derivative axes, the transformations T from [u, w, q, theta] to [V, alpha, q, theta],
     the assumptions) of the dimensional set ``d`` at N points."""
-    V = _points(V)
+    V = _per_point(V)
     n = V.size
-    alpha0, gamma0 = _points(alpha0, n), _points(gamma0, n)
+    alpha0, gamma0 = _per_point(alpha0, n), _per_point(gamma0, n)
     axes = d["axes"]
     U0, W0, th0 = _trim_velocity(V, alpha0, gamma0, axes)
     udot, assumptions = acceleration_derivatives(d, U0, W0)
@@ -531,9 +538,9 @@ def lat_aero_stack(
 ) -> StackedModel:
     """The lateral models of the non-dimensional stability-axis set ``d`` at N points;
     ``inertia`` holds the stability-axis Ixx, Izz, Ixz (scalars or arrays [N])."""
-    U = _points(V)
+    U = _per_point(V)
     n = U.size
-    alpha0, gamma0 = _points(alpha0, n), _points(gamma0, n)
+    alpha0, gamma0 = _per_point(alpha0, n), _per_point(gamma0, n)
     Y, L, N = lat_derivatives(d, mass, U, qbar * S, b, inertia["Ixx"], inertia["Izz"])
     A, B = _lat_equations(U, U, 0.0, gamma0, Y, L, N, inertia)
     A, B = _to_canonical_lat(A, B, alpha0, gamma0, "stability")
@@ -560,9 +567,9 @@ def lat_dimensional_stack(
 ) -> StackedModel:
     """The lateral models of the dimensional set ``d`` at N points; ``inertia`` (Ixx, Izz,
     Ixz in the axes of the derivatives) when L, N are unprimed, None when primed."""
-    V = _points(V)
+    V = _per_point(V)
     n = V.size
-    alpha0, gamma0 = _points(alpha0, n), _points(gamma0, n)
+    alpha0, gamma0 = _per_point(alpha0, n), _per_point(gamma0, n)
     axes = d["axes"]
     U0, W0, th0 = _trim_velocity(V, alpha0, gamma0, axes)
     Y = (d["Y_v"], d["Y_p"], d["Y_r"], d.get("Y_da", 0.0), d.get("Y_dr", 0.0))
@@ -610,7 +617,7 @@ def state_space_stack(fc: FlightCondition, axis: str) -> tuple[StackedModel, lis
             f"kinematic states ({', '.join(kinematic)}) separated out: nothing in flat-earth dynamics "
             f"depends on them; without them the other roots move by {shift:.1e} 1/s"
         )
-    A, B, V = A[None], B[None], _points(fc.V)
+    A, B, V = A[None], B[None], _per_point(fc.V)
     derivs: dict[str, np.ndarray] = {}
     if axis == "longitudinal":
         # steady manoeuvres need the alpha and q rows only: with alpha_dot = q_dot = 0 the
@@ -625,7 +632,7 @@ def state_space_stack(fc: FlightCondition, axis: str) -> tuple[StackedModel, lis
             "Mde": B[:, q, de],
         }
     stack = StackedModel(
-        axis, A, B, V, _points(fc.alpha0), derivs, states, inputs, _points(fc.gamma0), foreign
+        axis, A, B, V, _per_point(fc.alpha0), derivs, states, inputs, _per_point(fc.gamma0), foreign
     )
     return stack, notes
 
