@@ -184,7 +184,7 @@ def test_state_space_own_point_only():
     for single, stacked in ((longitudinal, stacked_longitudinal), (lateral, stacked_lateral)):
         assert np.array_equal(stacked(ac, P).A[0], single(ac, fc).A)
     off = make_grid([Vary("speed", fc.V, fc.V + 10.0, 2)])
-    with pytest.raises(InputError, match="state_space block.*own point only.*speed leave it"):
+    with pytest.raises(InputError, match="state_space block.*own point only.*--vary speed leaves it"):
         sweep_condition(ac, cid, grid=off)
     with pytest.raises(InputError, match="own point only"):
         points(ac, fc, off, np.arange(2), None)

@@ -310,7 +310,7 @@ def _state_space_refusal(ac: Aircraft, fc: FlightCondition, off: list[str] | Non
         f"speed={fc.V!r}ft/s:{fc.V!r}ft/s:1, altitude={fc.altitude!r}ft:{fc.altitude!r}ft:1, "
         f"weight={fc.weight!r}lbf:{fc.weight!r}lbf:1"
     )
-    varied = f" ({', '.join(off)} leave it)" if off else ""
+    varied = f" (--vary {', '.join(off)} {'leaves' if len(off) == 1 else 'leave'} it)" if off else ""
     return InputError(
         f"condition {fc.id!r} gives a state_space block, which holds its dynamic pressure, mass and inertias and "
         f"cannot be re-scaled to other speeds, altitudes or weights; a sweep of it evaluates its own point only "
