@@ -155,7 +155,7 @@ def sweep_cmd(
         _out_file(path, option)
     _out_file(report_dir, "--report", folder=True)
     ac = resolve_aircraft(aircraft)
-    fc = sweep_condition(ac, condition, bare)
+    fc = sweep_condition(ac, condition, bare, grid, ref)
     catalogue = load_catalogue_option(catalogue_dir)
     records, skipped = swept_records(catalogue, ac.basis)
     job = SweepJob(ac, fc, grid, ref, tuple(records))
