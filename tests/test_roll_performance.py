@@ -197,9 +197,16 @@ def test_metric_is_the_continued_time_and_infinity_only_when_proven():
 def test_divergent_spiral_with_no_growth_excited_gives_a_lower_bound():
     """A neutral integrator (phi' = p, p' = -p + u with u = 0): phi stays 0, no proof of
     convergence is possible (a zero eigenvalue) and the run ends at the horizon."""
-    from workbench.roll import HORIZON, beyond_run
+    from workbench.roll import beyond_run
 
     A = np.zeros((4, 4))
     A[1, 1], A[3, 1] = -1.0, 1.0
-    b = beyond_run(A, np.zeros(4), np.zeros(4), 15.0, 0.0, 30.0)
-    assert (b.kind, b.time) == ("bound", HORIZON)
+    # a stack of two: the integrator, and beside it a point that reaches 30 deg (its result
+    # must not leak into the other's)
+    A2 = np.stack([A, A])
+    bu = np.array([[0.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]])
+    time, steady = beyond_run(A2, bu, np.zeros((2, 4)), 15.0, 30.0)
+    assert math.isnan(time[0]) and math.isnan(steady[0])  # NaN: not reached by HORIZON, a lower bound
+    # the second: p -> 1 rad/s, phi = t - 1 + e^-t from rest at t0 = 15 s reaches 30 deg at t0 + 1.3 s or so
+    exact = 15.0 + brentq(lambda s: s - 1 + math.exp(-s) - math.radians(30.0), 0.1, 5.0, xtol=1e-12)
+    assert time[1] == pytest.approx(exact, abs=2e-4)

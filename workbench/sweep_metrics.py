@@ -1,12 +1,9 @@
-"""Vectorised metrics of sweep points: the definitions of ``workbench.metrics`` (modal) and
-``workbench.performance`` (roll performance, engine out) over arrays of points.
+"""Vectorised metrics of sweep points: the definitions of ``workbench.metrics`` (modal) over
+arrays of points (roll performance: ``workbench.roll``; engine out: ``workbench.engine_out``).
 
 A metric is a float array: a finite number, ``+inf`` for an infinite value (a convergent
 mode's time to double, a bank never reached) or NaN where it cannot be computed, with one
-reason string for those points. The roll response is the same recurrence as
-``scipy.signal.lsim`` (zero-order hold of the full-aileron step, the matrix exponential of
-each point's model), stepped for all points at once (:mod:`workbench.sweep_roll`);
-crossing times are interpolated between samples exactly as ``RollResponse.time_to`` does.
+reason string for those points.
 """
 
 from __future__ import annotations
@@ -16,15 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .aircraft import FlightCondition
 from .batch import BatchModes, batch_modes
-from .roll import HORIZON, T_MAX, beyond_run
 from .sweep_models import StackedModel
-from .sweep_roll import roll_step_metrics
 from .transfer import _REL
 from .units import G0
 
-__all__ = ["MetricArray", "modal_metrics", "roll_metrics", "SWEPT_MODAL", "SWEPT_ROLL", "ROLL_ANGLES"]
+__all__ = ["MetricArray", "modal_metrics", "SWEPT_MODAL"]
 
 
 @dataclass(frozen=True)
@@ -191,51 +185,3 @@ def modal_metrics(
         out.update(_lat_metrics(modes["lateral"]))
     return out, modes
 
-
-# ------------------------------------------------------------------ roll performance
-
-#: metric -> bank-angle change (deg), as workbench.performance defines them
-ROLL_ANGLES = {
-    **{f"roll_performance.time_to_bank_{a}": float(a) for a in (25, 30, 45, 50, 60, 90, 180, 360)},
-    "roll_performance.time_reverse_30": 60.0,
-    "roll_performance.time_reverse_20": 40.0,
-    "engine_out.time_to_bank_20": 20.0,
-}
-SWEPT_ROLL = (*ROLL_ANGLES, "roll_rate_oscillation.ratio")
-
-
-def _aileron_problem(fc: FlightCondition, lat: StackedModel | None) -> str | None:
-    c = fc.controls
-    a = c.aileron if c is not None else None
-    if lat is None:
-        return "the lateral model (the condition gives no lateral derivatives)"
-    if a is None or (a.max is None and a.max_up is None and a.max_down is None):
-        return "needs controls.aileron.max (the full roll-control deflection)"
-    if a.rate_limit is not None or a.actuator is not None:
-        return "a rate-limited or lagged aileron (the sweep batches abrupt steps only; use workbench check)"
-    return None
-
-
-def roll_metrics(fc: FlightCondition, lat: StackedModel | None) -> dict[str, MetricArray]:
-    n = lat.A.shape[0] if lat is not None else 0
-    why = _aileron_problem(fc, lat)
-    if why is not None or lat is None:
-        nan = np.full(n, np.nan)
-        out = {k: _m(nan, "s", why or "") for k in ROLL_ANGLES}
-        out["roll_rate_oscillation.ratio"] = _m(nan, "percent", why or "")
-        return out
-    assert fc.controls is not None and fc.controls.aileron is not None
-    amp = fc.controls.aileron.travel(1.0)
-    assert amp is not None
-    times, ratio, x_end = roll_step_metrics(lat, amp, list(ROLL_ANGLES.values()))
-    out = {}
-    for j, (k, angle) in enumerate(ROLL_ANGLES.items()):
-        # not reached in the run: continued point by point as performance._time_to does
-        # (roll.beyond_run; inf only where proven never reached, NaN past the horizon)
-        t_j = times[j].copy()
-        for i in np.nonzero(np.isinf(t_j))[0]:
-            b = beyond_run(lat.A[i], lat.B[i, :, 0] * amp, x_end[i], T_MAX, abs(float(x_end[i, 3])), angle)
-            t_j[i] = {"reached": b.time, "never": np.inf}.get(b.kind, np.nan)
-        out[k] = _m(t_j, "s", f"not reached in {HORIZON:g} s of full aileron held (a lower bound)")
-    out["roll_rate_oscillation.ratio"] = _m(ratio, "percent", "")
-    return out
