@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .analysis import ConditionAnalysis
+from .metric_errors import _InfiniteError, _LowerBoundError, _MissingError
 from .modes import Mode
 from .transfer import transfer_function
 from .units import G0
@@ -72,22 +73,6 @@ class Metric:
 
 
 _INF_NOTE = "convergent"
-
-
-class _MissingError(Exception):
-    pass
-
-
-class _InfiniteError(Exception):
-    """The metric is +infinity; the message says why."""
-
-
-class _LowerBoundError(Exception):
-    """Only a lower bound of the metric is known (a bank angle not reached in the horizon)."""
-
-    def __init__(self, bound: float, message: str) -> None:
-        super().__init__(message)
-        self.bound = bound
 
 
 def _mode(ca: ConditionAnalysis, name: str) -> Mode:
@@ -329,7 +314,7 @@ PENDING: dict[str, tuple[str, str]] = {
     ),
 }
 
-from .performance import PERFORMANCE  # noqa: E402  (performance uses the errors defined above)
+from .performance import PERFORMANCE  # noqa: E402  (a late import left where it was; no longer a cycle)
 
 #: every metric name the catalogue may use, with its unit
 DECLARED: dict[str, str] = {

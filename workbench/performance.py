@@ -28,7 +28,7 @@ from .engine_out import (
     vmc,
 )
 from .manoeuvre import KT, per_g, speed_stability_gradient, static_margins, stick_force
-from .metrics import _InfiniteError, _LowerBoundError, _MissingError
+from .metric_errors import _InfiniteError, _LowerBoundError, _MissingError
 from .roll import RollResponse, roll_response
 
 __all__ = ["PERFORMANCE", "equivalent_airspeed", "RHO0", "APPROACH_PHASES"]
