@@ -87,10 +87,11 @@ def test_failed_engine_moment_is_thrust_moment_times_one_plus_drag_factor():
     e = Engine(id="4", y=69.0, thrust=45000.0)
     assert engine_moment(e, 300.0, 0.1) == pytest.approx(3_415_500.0, rel=1e-12)
     assert engine_moment(Engine(id="1", y=-69.0, thrust=45000.0), 300.0, 0.1) == pytest.approx(-3_415_500.0, rel=1e-12)
-    # the sweep's array twin
-    from workbench.sweep_engine_out import _moment
-
-    assert _moment(e, np.array([300.0]), 0.1)[0] == pytest.approx(3_415_500.0, rel=1e-12)
+    # over arrays (the sweep's points), the same function; a propeller's thrust eta P / V:
+    # 285 hp (a plain number is hp) = 156,750 ft lbf/s at eta 0.8 and y -5.83 ft: -5.83 * 0.8 * 156750 / V * 1.1
+    prop = Engine(id="p", y=-5.83, power=285.0, propeller_efficiency=0.8)
+    want = [-5.83 * 0.8 * 156_750.0 / 100.0 * 1.1, -5.83 * 0.8 * 156_750.0 / 200.0 * 1.1]
+    assert engine_moment(prop, np.array([100.0, 200.0]), 0.1) == pytest.approx(want, rel=1e-12)
 
 
 def test_engine_out_rudder_grows_with_the_dead_engines_drag():

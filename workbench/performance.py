@@ -17,19 +17,12 @@ import numpy as np
 
 from .analysis import ConditionAnalysis
 from .atmosphere import isa
-from .blocks import Engine, EngineOut, Surface
-from .engine_out import (
-    critical_engine,
-    engine_moment,
-    failure_moment,
-    model_at_speed,
-    second_critical_engine,
-    trim,
-    vmc,
-)
+from .blocks import Engine, Surface
+from .engine_out import EngineOut, EngineOutPoints, Trim, model_at_speed, pedal_force, roll_from_trim, solve
 from .manoeuvre import KT, per_g, speed_stability_gradient, static_margins, stick_force
 from .metric_errors import _InfiniteError, _LowerBoundError, _MissingError
 from .roll import RollResponse, roll_response
+from .sweep_models import StackedModel
 
 __all__ = ["PERFORMANCE", "equivalent_airspeed", "RHO0", "APPROACH_PHASES"]
 
@@ -172,7 +165,14 @@ def _engines(ca: ConditionAnalysis) -> tuple[Engine, ...]:
     return e
 
 
+def _trim(sol: EngineOut, phi: float, V: float | None = None, n_failed: int = 1) -> Trim:
+    """The trim of the condition's stack of one at bank ``phi`` and speed ``V``."""
+    x = sol.trim(np.array([phi]), None if V is None else np.array([V]), n_failed)[0]
+    return Trim(float(sol.P.lat.V[0]) if V is None else V, phi, float(x[0]), float(x[1]), float(x[2]))
+
+
 def _engine_out(ca: ConditionAnalysis, cache: dict) -> dict[str, Any]:
+    """engine_out.solve of the condition's stack of one, and its trims at the analysed speed."""
     if "eo" in cache:
         if isinstance(cache["eo"], Exception):
             raise cache["eo"]
@@ -180,21 +180,19 @@ def _engine_out(ca: ConditionAnalysis, cache: dict) -> dict[str, Any]:
     try:
         model = _lateral(ca)
         engines = _engines(ca)
-        eo = ca.condition.engine_out or EngineOut()
-        crit = critical_engine(ca.condition, model, engines, eo.drag_yaw_factor)
-        N = engine_moment(crit, model.V, eo.drag_yaw_factor)
-        toward_live = -math.copysign(eo.bank_max, crit.y)
-        second = None
-        if len(engines) >= 3:  # VMCL-2 of 14 CFR 25.149(g)
-            second = second_critical_engine(ca.condition, model, engines, crit, eo.drag_yaw_factor)
+        sol = solve(EngineOutPoints.of(ca.condition, model))
+        if sol.singular[0]:
+            raise np.linalg.LinAlgError("Singular matrix")
+        bank = float(sol.bank[0])
         res = {
-            "engine": crit,
-            "second": second,
-            "factor": eo.drag_yaw_factor,
-            "phi0": trim(ca.condition, model, N, 0.0),
-            "phi5": trim(ca.condition, model, N, toward_live),
-            "bank": toward_live,
+            "engine": engines[int(sol.crit[0])],
+            "second": engines[int(sol.second[0])] if sol.second[0] >= 0 else None,  # VMCL-2 of 14 CFR 25.149(g)
+            "factor": sol.P.factor,
+            "phi0": _trim(sol, 0.0),
+            "phi5": _trim(sol, bank),
+            "bank": bank,
             "model": model,
+            "solution": sol,
         }
     except (_MissingError, np.linalg.LinAlgError) as exc:
         cache["eo"] = (
@@ -205,12 +203,9 @@ def _engine_out(ca: ConditionAnalysis, cache: dict) -> dict[str, Any]:
     return res
 
 
-def _failed(eo: dict[str, Any], n_failed: int) -> tuple[Engine, ...]:
-    if n_failed == 1:
-        return (eo["engine"],)
-    if eo["second"] is None:
+def _failed(eo: dict[str, Any], n_failed: int) -> None:
+    if n_failed == 2 and eo["second"] is None:
         raise _MissingError("VMCL-2 needs three or more engines (a second critical engine to fail)")
-    return (eo["engine"], eo["second"])
 
 
 def _trim_value(case: str, what: str) -> Fn:
@@ -224,52 +219,40 @@ def _pedal_force(ca: ConditionAnalysis, delta_r: float, qbar: float | None = Non
     """Rudder pedal force (lbf) holding ``delta_r``; a hinge model at the dynamic pressure
     ``qbar`` (default: the analysed condition's)."""
     r = _surface(ca, "rudder", "the rudder travel")
-    if r.feel is not None:
-        return r.feel.force_per_deflection * abs(delta_r)
-    if r.hinge is not None:
-        h = r.hinge
-        q = ca.condition.qbar if qbar is None else qbar
-        return abs(h.gearing * h.eta * q * h.area * h.chord * h.Ch_delta * delta_r)
-    raise _MissingError("needs controls.rudder.feel or controls.rudder.hinge (the pedal-force model)")
+    force = pedal_force(r, ca.condition.qbar if qbar is None else qbar, delta_r)
+    if force is None:
+        raise _MissingError("needs controls.rudder.feel or controls.rudder.hinge (the pedal-force model)")
+    return float(force)
 
 
 def _vmc_solution(ca: ConditionAnalysis, cache: dict, kind: str, wings_level: bool, n_failed: int):
     """(speed ft/s TAS, bank rad) of the minimum control speed limited by ``kind`` (rudder
-    travel, aileron travel or 150 lbf pedal force) with ``n_failed`` critical engines out;
-    None when it lies below 20 % of the analysed speed (outside the model's range)."""
+    travel, aileron travel or 150 lbf pedal force) with ``n_failed`` critical engines out
+    (EngineOut.vmc of the stack of one); None when it lies below 20 % of the analysed speed
+    (outside the model's range)."""
     eo = _engine_out(ca, cache)
     key = f"vmc_{kind}_{wings_level}_{n_failed}"
     if key not in cache:
-        fc, model, failed = ca.condition, eo["model"], _failed(eo, n_failed)
+        _failed(eo, n_failed)
+        rho = ca.condition.rho
+        quantity: Callable[[np.ndarray, np.ndarray], np.ndarray]
         if kind == "rudder":
             limit = _surface(ca, "rudder", "the rudder travel").travel(1.0)
-
-            def quantity(t):  # noqa: E306
-                return t.delta_r
+            quantity = lambda x, V: x[..., 2]  # noqa: E731
         elif kind == "aileron":
             limit = _surface(ca, "aileron", "the aileron travel").travel(1.0)
-
-            def quantity(t):  # noqa: E306
-                return t.delta_a
+            quantity = lambda x, V: x[..., 1]  # noqa: E731
         else:
             _pedal_force(ca, 0.0)  # raises when no pedal-force model
-            limit = 150.0
-
-            def quantity(t):  # noqa: E306
-                # a hinge model's force at the trim's own dynamic pressure (same density)
-                return _pedal_force(ca, t.delta_r, 0.5 * fc.rho * t.V * t.V)
-
+            limit, rudder = 150.0, _surface(ca, "rudder", "the rudder travel")
+            # a hinge model's force at the trim's own dynamic pressure (same density)
+            quantity = lambda x, V: pedal_force(rudder, 0.5 * rho * V * V, x[..., 2])  # noqa: E731
         assert limit is not None
-        v_low = 0.2 * model.V
-        # the bank toward the live engine (up to bank_max) that gives the lowest speed:
-        # usually the largest, but not when the rudder's side force dominates the balance
-        banks = [0.0] if wings_level else [eo["bank"] * k / 10 for k in range(10, -1, -1)]
-        speeds = [vmc(fc, model, failed, eo["factor"], b, quantity, limit, v_low) for b in banks]
-        if None in speeds:
-            cache[key] = None
-        else:
-            v, b = min((v, b) for v, b in zip(speeds, banks, strict=True) if v is not None)
-            cache[key] = (v, b)
+        V, bank = eo["solution"].vmc(quantity, limit, wings_level, n_failed)
+        v = float(V[0])
+        if math.isnan(v):
+            raise ArithmeticError("no speed satisfies the limit")
+        cache[key] = None if math.isinf(v) else (v, float(bank[0]))
     return cache[key]
 
 
@@ -363,12 +346,12 @@ def _pedal_force_at(n_failed: int, approach: bool) -> Fn:
             _approach(ca, "VMCL" if n_failed == 1 else "VMCL-2")
         _pedal_force(ca, 0.0)  # raises when no pedal-force model
         eo = _engine_out(ca, cache)
-        failed = _failed(eo, n_failed)
+        _failed(eo, n_failed)
         _v_kt, kind = _governing(ca, cache, n_failed, ("rudder", "aileron"))
         sol = _vmc_solution(ca, cache, kind, False, n_failed)
         assert sol is not None
         V, bank = sol
-        t = trim(ca.condition, eo["model"], failure_moment(failed, V, eo["factor"]), bank, V)
+        t = _trim(eo["solution"], bank, V, n_failed)
         return _pedal_force(ca, t.delta_r, 0.5 * ca.condition.rho * V * V)
 
     return f
@@ -396,25 +379,17 @@ def _eo_bank(ca: ConditionAnalysis, cache: dict) -> float:
     raise _InfiniteError("straight flight cannot be held within the rudder travel at this speed")
 
 
-def _roll_from_trim(ca: ConditionAnalysis, model, t, dead_y: float, toward_live: bool) -> RollResponse:
-    """Full aileron from the engine-out trim ``t`` (rudder held): the aileron left beyond the
-    trim deflection in the direction that rolls toward the live engine(s) (or toward the dead
-    one), through ``model``. A step from a steady state of a linear model: the bank change is
-    the response to the increment from rest. ``dead_y``: lateral position of the dead engine."""
+def _time_from_trim(ca: ConditionAnalysis, model, delta_a: float, dead_y: float, toward_live: bool, bank: float):
+    """engine_out.roll_from_trim of the condition's stack of one: the time to ``bank`` deg
+    (None: not reached within the run)."""
     if "lateral" in ca.augmented:
         raise _MissingError("the engine-out roll with the lateral loops closed (not computed by this version)")
     a = _surface(ca, "aileron", "the aileron travel")
-    live = -math.copysign(1.0, dead_y)  # +1: roll to starboard (right wing down) is toward the live engine
-    want = live if toward_live else -live
-    s_a = want * math.copysign(1.0, float(model.B[1, 0]))  # the aileron sign giving that roll
-    travel = a.travel(s_a)
-    assert travel is not None
-    increment = travel - s_a * t.delta_a
-    if increment <= 0:
+    run, ok = roll_from_trim(StackedModel.of([model]), a, np.array([delta_a]), np.array([dead_y]), toward_live)
+    if not ok[0]:
         raise _InfiniteError("no aileron is left beyond the engine-out trim deflection in that direction")
-    # internal units already (rad, rad/s, s): no parsing, which would read a plain number as deg
-    step = Surface.model_construct(max=increment, rate_limit=a.rate_limit, actuator=a.actuator)
-    return roll_response(model, step, s_a)
+    t = float(run.time_to(bank)[0])
+    return None if math.isinf(t) else t
 
 
 def _time_to_bank_20_at_vmcl(ca: ConditionAnalysis, cache: dict) -> float:
@@ -431,8 +406,8 @@ def _time_to_bank_20_at_vmcl(ca: ConditionAnalysis, cache: dict) -> float:
         model = model_at_speed(eo["model"], V)
     except ValueError as exc:
         raise _MissingError(str(exc)) from None
-    t = trim(ca.condition, eo["model"], failure_moment((eo["engine"],), V, eo["factor"]), bank, V)
-    tt = _roll_from_trim(ca, model, t, eo["engine"].y, toward_live=True).time_to(20.0)
+    t = _trim(eo["solution"], bank, V)
+    tt = _time_from_trim(ca, model, t.delta_a, eo["engine"].y, True, 20.0)
     if tt is None:
         raise _InfiniteError("a 20 deg bank change away from the inoperative engine is not reached in 15 s")
     return tt
@@ -447,7 +422,7 @@ def _time_reverse_30_engine_out(ca: ConditionAnalysis, cache: dict) -> float:
     eo = _engine_out(ca, cache)
     times = []
     for toward_live in (True, False):
-        tt = _roll_from_trim(ca, eo["model"], eo["phi0"], eo["engine"].y, toward_live).time_to(60.0)
+        tt = _time_from_trim(ca, eo["model"], eo["phi0"].delta_a, eo["engine"].y, toward_live, 60.0)
         if tt is None:
             raise _InfiniteError("a 60 deg bank change with the critical engine out is not reached in 15 s")
         times.append(tt)
