@@ -124,3 +124,36 @@ def test_critical_engine_is_the_outboard_one():
     cache: dict = {}
     compute_metrics(ca, cache)
     assert abs(cache["eo"]["engine"].y) == pytest.approx(69.0)
+
+
+def test_sweep_points_trim_with_the_dead_engines_drag_by_hand():
+    """The failed engine's drag factor k, independently of any workbench trim: at every
+    point of a sweep (speed x altitude, each point its own trim alpha, dynamic pressure and
+    propeller thrust eta P / V), the engine-out trims equal the hand-solved equations with the
+    moment y T (1 + k), k = 0.3 (a (1 - k) or a dropped k would be 0.7 / 1.3 or 1 / 1.3 of it:
+    the trim is linear in the moment, wings level)."""
+    from types import SimpleNamespace
+
+    from workbench.engine_out import engine_out_metrics
+    from workbench.sweep import make_grid, parse_vary, points, sweep_condition
+    from workbench.sweep_models import lateral
+
+    k = 0.3
+    text = TEXT.replace("engine_out: {drag_yaw_factor: 0.0}", f"engine_out: {{drag_yaw_factor: {k}}}")
+    assert text != TEXT
+    ac = parse_aircraft(text, "c310.yaml")
+    fc = sweep_condition(ac, "approach")
+    grid = make_grid([parse_vary("speed=130ft/s:220ft/s:3"), parse_vary("altitude=0ft:8000ft:2")])
+    P = points(ac, fc, grid, np.arange(grid.size), None)
+    met = engine_out_metrics(fc, P, lateral(ac, P))
+    for i in range(P.size):
+        pt = SimpleNamespace(
+            aero={name: float(v[i]) for name, v in P.aero.items()},
+            qbar=float(P.qbar[i]), alpha0=float(P.alpha0[i]), gamma0=P.gamma0, weight=float(P.weight[i]),
+        )
+        T = 0.8 * 285 * 550 / P.V[i]  # the left engine is critical (a tie, first listed)
+        for phi_deg, case in ((0.0, "phi0"), (5.0, "phi5")):
+            beta, da, dr = _hand_trim(ac, pt, T * (1 + k), -5.83, math.radians(phi_deg))
+            assert met[f"engine_out.{case}.beta"].value[i] == pytest.approx(beta, rel=1e-6)
+            assert met[f"engine_out.{case}.delta_a"].value[i] == pytest.approx(da, rel=1e-6)
+            assert met[f"engine_out.{case}.delta_r"].value[i] == pytest.approx(dr, rel=1e-6)
