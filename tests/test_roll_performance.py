@@ -210,3 +210,45 @@ def test_divergent_spiral_with_no_growth_excited_gives_a_lower_bound():
     # the second: p -> 1 rad/s, phi = t - 1 + e^-t from rest at t0 = 15 s reaches 30 deg at t0 + 1.3 s or so
     exact = 15.0 + brentq(lambda s: s - 1 + math.exp(-s) - math.radians(30.0), 0.1, 5.0, xtol=1e-12)
     assert time[1] == pytest.approx(exact, abs=2e-4)
+
+
+@pytest.mark.parametrize("aileron", [Surface(max=21, rate_limit=60), Surface(max=21, actuator=0.1)])
+def test_ramp_and_lag_equal_scipy_lsim(aileron):
+    """The ramp (input linear between samples) and the lagged surface (a fifth state) against
+    scipy.signal.lsim with linear interpolation of the same sampled input, an independent
+    implementation of the exact first-order-hold discretization."""
+    from scipy import signal
+
+    r = roll_response(LAT, aileron)
+    n = 4
+    if aileron.actuator is not None:
+        tau = aileron.actuator
+        A = np.zeros((n + 1, n + 1))
+        A[:n, :n], A[:n, n], A[n, n] = LAT.A, LAT.B[:, 0], -1.0 / tau
+        B = np.zeros((n + 1, 1))
+        B[n, 0] = 1.0 / tau
+        u = np.full(r.t.size, DA)
+    else:
+        A, B = LAT.A, LAT.B[:, [0]]
+        u = np.minimum(math.radians(60.0) * r.t, DA)
+    _, _, x = signal.lsim(signal.StateSpace(A, B, np.eye(A.shape[0]), np.zeros((A.shape[0], 1))), u, r.t, interp=True)
+    assert r.phi == pytest.approx(x[:, 3], rel=1e-9, abs=1e-12)
+
+
+def test_a_stack_is_its_points():
+    """check's stack of one and a sweep's stack of several give each point the same run: a
+    rate-limited aileron with a different deflection per point, three different models."""
+    from workbench.roll import roll_run
+    from workbench.sweep_models import StackedModel
+
+    nt = analyse_condition(load_aircraft(DB / "nt-33a.yaml"), load_aircraft(DB / "nt-33a.yaml").condition("FC1"))
+    models = [LAT, LAT747, nt.models["lateral"]]
+    amps = np.radians([21.0, -10.0, 15.0])
+    run = roll_run(StackedModel.of(models), amps, rate_limit=math.radians(60.0))
+    for i, (m, a) in enumerate(zip(models, amps, strict=True)):
+        one = roll_response(m, Surface(max=abs(math.degrees(a)), rate_limit=60), math.copysign(1.0, a))
+        for bank in (30, 45, 90):
+            want = one.time_to(bank)
+            got = float(run.time_to(bank)[i])
+            assert (want is None and math.isinf(got)) or got == pytest.approx(want, rel=1e-12), (i, bank)
+        assert run.ratio[i] == pytest.approx(one.roll_rate_ratio(), rel=1e-12)
