@@ -1,15 +1,18 @@
-"""The batched mode identification agrees with the one-by-one identification."""
+"""Identification over stacks: the vectorised path answers exactly as the general assignment
+search does (the same modes, eigenvalues, participation, eigenvector, notes and score), and
+identify() of one model is the stack of one."""
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from workbench.batch import batch_modes
-from workbench.modes import identify
+from workbench.modes import identify, identify_stack
+from workbench.sweep_models import StackedModel
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from common import perturbed_models  # noqa: E402
@@ -23,8 +26,25 @@ def _wide(models, seed):
     out = []
     for m in models:
         A = m.A * np.where(rng.random(m.A.shape) < 0.3, rng.uniform(-1.0, 3.0, m.A.shape), 1.0)
-        out.append(type(m)(m.axis, A, m.B, m.states, m.inputs, m.V, m.alpha0, m.gamma0, m.source))
+        out.append(dataclasses.replace(m, A=A))
     return out
+
+
+def _same(a, b, where, rel=0.0):
+    """Two ModeSets agree: exactly (rel=0), or to ``rel`` in the numbers (a system decomposed
+    alone and inside a stack can differ in the last bits: LAPACK's kernels depend on the layout)."""
+    assert list(a.modes) == list(b.modes), where
+    assert a.notes == b.notes and a.score == pytest.approx(b.score, rel=rel, abs=0), where
+    for name, ma in a.modes.items():
+        mb = b.modes[name]
+        assert ma.form == mb.form, (where, name)
+        for x, y in ((ma.eigenvalues, mb.eigenvalues), (ma.eigenvector, mb.eigenvector),
+                     (ma.participation, mb.participation)):
+            if rel == 0.0:
+                assert x == y, (where, name)
+            else:
+                x, y = (np.array(list(v.values()) if isinstance(v, dict) else v) for v in (x, y))
+                assert np.allclose(x, y, rtol=rel, atol=rel), (where, name)
 
 
 @pytest.mark.parametrize(
@@ -36,19 +56,42 @@ def _wide(models, seed):
         ("lateral", _wide(LAT, 2)),
     ],
 )
-def test_batch_equals_identify(axis, models):
-    b = batch_modes(np.stack([m.A for m in models]), axis)
+def test_vectorised_path_equals_the_search(axis, models):
+    stack = StackedModel.of(models)
+    fast, slow = identify_stack(stack), identify_stack(stack, vectorised=False)
+    assert (~fast.fallback).sum() > 0.5 * len(models), "the usual patterns go the vectorised way"
+    assert slow.fallback.all()
     for k, m in enumerate(models):
-        ms = identify(m)
-        for name in b.sigma:
+        ms = fast.modeset(k)
+        _same(ms, slow.modeset(k), k)
+        _same(ms, identify(m), k, rel=1e-9)
+        for name in fast.sigma:  # the arrays say what the ModeSet says
             mode = ms.modes.get(name)
             if mode is None:
-                assert np.isnan(b.sigma[name][k]), (k, name)
+                assert fast.form[name][k] == 0 and np.isnan(fast.sigma[name][k]), (k, name)
                 continue
-            assert b.sigma[name][k] == pytest.approx(mode.sigma, rel=1e-9, abs=1e-12), (k, name)
+            assert fast.sigma[name][k] == mode.sigma, (k, name)
             for attr in ("wn", "zeta"):
-                want = getattr(mode, attr)
-                got = getattr(b, attr)[name][k]
-                assert (want is None and np.isnan(got)) or got == pytest.approx(want, rel=1e-9), (k, name, attr)
+                want, got = getattr(mode, attr), getattr(fast, attr)[name][k]
+                assert (want is None and np.isnan(got)) or got == want, (k, name, attr)
+            if mode.form == "oscillatory":
+                assert tuple(fast.vector[name][k]) == mode.eigenvector, (k, name)
     if models is not LON and models is not LAT:
-        assert b.fallback.any(), "the stretched set should exercise the one-by-one path"
+        assert fast.fallback.any(), "the stretched set should exercise the one-by-one path"
+
+
+def test_stack_with_loop_and_foreign_states_is_searched_per_system():
+    """A stack of augmented or coupled models (more than the canonical states) goes to the search."""
+    from workbench.aircraft import load_aircraft
+    from workbench.analysis import analyse_condition
+    from workbench.database import embedded_path
+
+    ac = load_aircraft(embedded_path("boeing-747-yaw-damper"))
+    ca = analyse_condition(ac, ac.conditions[0])
+    aug = ca.models["lateral"]
+    assert aug.loop_states
+    models = [aug, dataclasses.replace(aug, A=aug.A * 1.01)]
+    b = identify_stack(StackedModel.of(models))
+    assert b.fallback.all()
+    for k, m in enumerate(models):
+        _same(b.modeset(k), identify(m), k)

@@ -251,14 +251,14 @@ def test_exact_tie_at_the_admissibility_threshold_is_the_same_everywhere():
         assert set(ms.modes) == {"dutch_roll", "roll_spiral"}
 
 
-def test_batch_twin_rounds_scores_like_identify():
-    """The array twin decides admissibility on the same rounded scores (no fallback needed to
-    agree on the tie above or on the clear cases)."""
-    from workbench.batch import batch_modes
+def test_vectorised_path_rounds_scores_like_the_search():
+    """The vectorised path decides admissibility on the same rounded scores as the search."""
+    from workbench.modes import identify_stack
+    from workbench.sweep_models import StackedModel
 
     for share in (0.51, 0.6, 0.8):
         model = _two_pairs_mixed("longitudinal", share)
-        bm = batch_modes(model.A[None], "longitudinal")
+        bm = identify_stack(StackedModel.of([model]))
         ms = identify(model)
         assert abs(bm.wn["short_period"][0] - ms.modes["short_period"].wn) < 1e-12
         assert abs(bm.wn["phugoid"][0] - ms.modes["phugoid"].wn) < 1e-12

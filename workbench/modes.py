@@ -30,8 +30,14 @@ the best one (or above it). In words: a change of the participation factors smal
 the margin could change the answer. Scores are rounded to :data:`SCORE_DECIMALS` decimals
 before any comparison (admissibility, ranking, ambiguity), so that scores that are equal
 in exact arithmetic (symmetric cases) compare equal whatever the rounding of the
-eigensolver; the array twin :mod:`workbench.batch` uses the same rounding through
-:func:`quantised_score`.
+eigensolver.
+
+Identification is written once, over stacks of systems (:func:`identify_stack`): the usual
+root patterns of four-state airframes are decided with array operations, scoring the same
+assignments with the same scorers, rounding and admissibility rule as the general search,
+and a system they cannot decide beyond doubt (an unusual pattern, loop or foreign states, a
+mode left out, a rival within the margin) goes to the general assignment search, one by one.
+:func:`identify` of one model is the stack of one.
 """
 
 from __future__ import annotations
@@ -44,12 +50,17 @@ from typing import Any
 import numpy as np
 
 from .linear_model import LinearModel
+from .sweep_models import StackedModel
 
 __all__ = [
     "Mode",
     "ModeSet",
     "identify",
+    "identify_stack",
+    "BatchModes",
+    "ModeArrays",
     "participation",
+    "stack_participation",
     "mode_from_roots",
     "modes_from_polynomial",
     "AMBIGUITY_MARGIN",
@@ -220,11 +231,19 @@ class ModeSet:
 
 
 def participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Eigenvalues, right eigenvectors and participation matrix P[state, mode]."""
+    """Eigenvalues, right eigenvectors and participation matrix P[state, mode] (N = 1 of
+    :func:`stack_participation`)."""
+    lam, V, P = stack_participation(A[None])
+    return lam[0], V[0], P[0]
+
+
+def stack_participation(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eigenvalues lam[N, n], right eigenvectors V[N, n, n] and participation P[N, state, mode]
+    of a stack of matrices A[N, n, n]."""
     lam, V = np.linalg.eig(A)
     W = np.linalg.inv(V)
-    P = np.abs(V * W.T)
-    P = P / P.sum(axis=0, keepdims=True)
+    P = np.abs(V * np.swapaxes(W, 1, 2))
+    P = P / P.sum(axis=1, keepdims=True)
     return lam, V, P
 
 
@@ -341,27 +360,166 @@ def mode_from_roots(name: str, roots: list[complex], **kw: Any) -> Mode:
     return Mode(name, "real", (complex(roots[0].real, 0.0),), **kw)
 
 
-def identify(model: LinearModel) -> ModeSet:
-    """Identify the classical modes of a longitudinal or lateral model."""
-    lam, V, P = participation(model.A)
-    names = model.states
-    canonical = {"longitudinal": ("u", "alpha", "q", "theta"), "lateral": ("beta", "p", "r", "phi")}[model.axis]
-    units = _units(lam)
-    canon_rows = [names.index(s) for s in canonical]
-    if model.foreign_states:
-        units = _own_units(units, P, canon_rows, [names.index(s) for s in model.foreign_states], model.axis)
-    if model.loop_states:
-        airframe, extra, P = _split_loop_roots(units, P, canon_rows, [names.index(s) for s in model.loop_states])
-    else:
-        # roots living mostly in non-canonical states (actuators, washouts, engine...) are not airframe modes
-        airframe = [u for u in units if float(np.mean([P[canon_rows, i].sum() for i in u.idx])) >= 0.5]
-        extra = [u for u in units if u not in airframe]
+# ------------------------------------------------------------- identification over stacks
 
+#: mode forms as array codes: 0 absent, then the forms of :class:`Mode`
+_FORM_CODE = {"oscillatory": 1, "real_pair": 2, "real": 3}
+_FORM_NAME = {v: k for k, v in _FORM_CODE.items()}
+_CANONICAL = {"longitudinal": ("u", "alpha", "q", "theta"), "lateral": ("beta", "p", "r", "phi")}
+
+# The usual root patterns of a four-state airframe, identified with array operations. Slots:
+# ("pair", c) = the complex pair whose upper root is column c (its conjugate is column n-1-c);
+# ("one", c) = the real root in column c; ("two", c1, c2) = two real roots. Columns are those
+# of the eigenvalues sorted by decreasing imaginary part. Each option is one complete
+# assignment of a target of _TARGETS (same mode order), with that target's index.
+_OPTIONS: dict[tuple[str, int], list[tuple[int, list[tuple[str, tuple]]]]] = {
+    ("longitudinal", 2): [  # two complex pairs: columns 0, 1 are their upper roots
+        (0, [("short_period", ("pair", 0)), ("phugoid", ("pair", 1))]),
+        (0, [("short_period", ("pair", 1)), ("phugoid", ("pair", 0))]),
+    ],
+    ("longitudinal", 1): [  # one pair (column 0) and two real roots (columns 1, 2)
+        (0, [("short_period", ("pair", 0)), ("phugoid", ("two", 1, 2))]),
+        (0, [("short_period", ("two", 1, 2)), ("phugoid", ("pair", 0))]),
+        (1, [("third_oscillatory", ("pair", 0)), ("pitch_subsidence", ("one", 1)), ("speed_subsidence", ("one", 2))]),
+        (1, [("third_oscillatory", ("pair", 0)), ("pitch_subsidence", ("one", 2)), ("speed_subsidence", ("one", 1))]),
+    ],
+    ("lateral", 1): [
+        (0, [("dutch_roll", ("pair", 0)), ("roll", ("one", 1)), ("spiral", ("one", 2))]),
+        (0, [("dutch_roll", ("pair", 0)), ("roll", ("one", 2)), ("spiral", ("one", 1))]),
+        (1, [("dutch_roll", ("two", 1, 2)), ("roll_spiral", ("pair", 0))]),
+    ],
+    ("lateral", 2): [
+        (1, [("dutch_roll", ("pair", 0)), ("roll_spiral", ("pair", 1))]),
+        (1, [("dutch_roll", ("pair", 1)), ("roll_spiral", ("pair", 0))]),
+    ],
+}
+#: a vectorised answer needs every rival below the best by the margin and this much more, so
+#: that a rounding difference between the two ways of summing a score cannot matter
+_CLEAR = 1e-9
+
+
+@dataclass(frozen=True)
+class ModeArrays:
+    """The identified modes of N systems of one axis, as arrays over the systems (what the
+    metrics read): per mode name ``form`` (0 absent, 1 oscillatory, 2 real pair, 3 real),
+    ``wn`` and ``zeta`` (NaN where :class:`Mode` has None), ``sigma`` (largest real part, NaN
+    where absent), ``vector`` (right eigenvector of an oscillatory mode's upper root, phase
+    normalised as :attr:`Mode.eigenvector`, NaN elsewhere), and ``roots`` [N, k]: every root of
+    the axis's modes (real roots with an imaginary part of exactly 0; NaN pads)."""
+
+    axis: str
+    states: tuple[str, ...]
+    form: dict[str, np.ndarray]
+    wn: dict[str, np.ndarray]
+    zeta: dict[str, np.ndarray]
+    sigma: dict[str, np.ndarray]
+    vector: dict[str, np.ndarray]
+    roots: np.ndarray
+
+    @property
+    def size(self) -> int:
+        return int(self.roots.shape[0])
+
+    def present(self, mode: str) -> np.ndarray:
+        return self.form[mode] > 0
+
+    @classmethod
+    def of(cls, modesets: list[ModeSet], states: tuple[str, ...]) -> ModeArrays:
+        """The arrays of modes identified otherwise (closed loops: :func:`identify_closed_loop`)."""
+        N, n = len(modesets), len(states)
+        names = list(_SCORERS)
+        for ms in modesets:
+            names += [m for m in ms.modes if m not in names]
+        form = {m: np.zeros(N, dtype=np.int8) for m in names}
+        wn, zeta, sigma = ({m: np.full(N, np.nan) for m in names} for _ in range(3))
+        vector = {m: np.full((N, n), np.nan, dtype=complex) for m in names}
+        roots_of = [[e for m in ms.modes.values() for e in _roots_of(m)] for ms in modesets]
+        roots = np.full((N, max((len(r) for r in roots_of), default=0)), np.nan, dtype=complex)
+        for k, ms in enumerate(modesets):
+            roots[k, : len(roots_of[k])] = roots_of[k]
+            for name, m in ms.modes.items():
+                form[name][k] = _FORM_CODE[m.form]
+                wn[name][k] = np.nan if m.wn is None else m.wn
+                zeta[name][k] = np.nan if m.zeta is None else m.zeta
+                sigma[name][k] = m.sigma
+                if m.form == "oscillatory" and m.eigenvector is not None:
+                    vector[name][k] = m.eigenvector
+        return cls(modesets[0].axis if modesets else "", states, form, wn, zeta, sigma, vector, roots)
+
+
+@dataclass(frozen=True)
+class BatchModes(ModeArrays):
+    """:func:`identify_stack`'s answer: the arrays, and what :meth:`modeset` needs to give
+    any system's :class:`ModeSet` (eigen-decomposition, each named mode's eigenvalue columns
+    and the target it completes, the score and the assignment search's notes)."""
+
+    eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=complex))  # [N, n], sorted
+    eigenvectors: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 0), dtype=complex))  # [N, n, n]
+    P: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 0)))  # [N, state, root]
+    cols: dict[str, np.ndarray] = field(default_factory=dict)  # int [N, 2]: a mode's columns (-1: none)
+    target: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))  # index in _TARGETS, -1 none
+    score: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    fallback: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))  # bool [N]: searched one by one
+    notes: dict[int, tuple[str, ...]] = field(default_factory=dict)  # the search's notes, by system
+    foreign_states: tuple[str, ...] = ()
+    loop_states: tuple[str, ...] = ()
+
+    def modeset(self, i: int) -> ModeSet:
+        """System ``i``'s :class:`ModeSet`: modes with eigenvalues, participation, eigenvector
+        and notes, exactly as the assignment search of that system alone gives them."""
+        lam, V = self.eigenvalues[i], self.eigenvectors[i]
+        airframe, extra, P = _airframe_units(lam, self.P[i], self.states, self.axis, self.foreign_states,
+                                             self.loop_states)
+        t = int(self.target[i])
+        target = _TARGETS[self.axis][t][0] if t >= 0 else None
+        best = [
+            (name, tuple(int(c) for c in self.cols[name][i] if c >= 0))
+            for name in target or ()
+            if self.form[name][i] > 0
+        ]
+        return _assemble(self.axis, best, target, float(self.score[i]), self.notes.get(i, ()), airframe, extra,
+                         lam, V, P, self.states)
+
+
+def _phase_normalised(v: np.ndarray) -> np.ndarray:
+    """Eigenvectors v[..., n] scaled to unit norm with the largest entry real positive (a
+    deterministic phase); NaN for a zero vector."""
+    k = np.argmax(np.abs(v), axis=-1)[..., None]
+    vk = np.take_along_axis(v, k, axis=-1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = v / vk * np.abs(vk) / np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.where(np.abs(vk) > 0, out, np.nan)
+
+
+def _airframe_units(
+    lam: np.ndarray, P: np.ndarray, names: tuple[str, ...], axis: str, foreign: tuple[str, ...], loop: tuple[str, ...]
+) -> tuple[list[_Unit], list[_Unit], np.ndarray]:
+    """(airframe units, extra units, the participation naming them) of one system."""
+    units = _units(lam)
+    canon_rows = [names.index(s) for s in _CANONICAL[axis]]
+    if foreign:
+        units = _own_units(units, P, canon_rows, [names.index(s) for s in foreign], axis)
+    if loop:
+        return _split_loop_roots(units, P, canon_rows, [names.index(s) for s in loop])
+    # roots living mostly in non-canonical states (actuators, washouts, engine...) are not airframe modes
+    airframe = [u for u in units if float(np.mean([P[canon_rows, i].sum() for i in u.idx])) >= 0.5]
+    return airframe, [u for u in units if u not in airframe], P
+
+
+_Assignment = list[tuple[str, tuple[int, ...]]]
+
+
+def _search(
+    airframe: list[_Unit], lam: np.ndarray, P: np.ndarray, names: tuple[str, ...], axis: str
+) -> tuple[float, _Assignment, int, list[str]]:
+    """The general assignment search of one system: every admissible assignment of every
+    target is scored and the best wins. Returns (score, best assignment as eigenvalue
+    indices, index of its target or -1, notes on the search)."""
     scored: list[tuple[float, list[tuple[str, tuple[int, ...]]]]] = []
     near: list[tuple[float, list[tuple[str, tuple[int, ...]]]]] = []
     n_roots = sum(len(u.idx) for u in airframe) or 1
-    target_of: dict[int, tuple[str, ...]] = {}
-    for target, only_reals_left in _TARGETS[model.axis]:
+    target_of: dict[int, int] = {}
+    for t, (target, only_reals_left) in enumerate(_TARGETS[axis]):
         for assignment in _assignments(airframe, target):
             taken = {k for _n, ks in assignment for k in ks}
             if only_reals_left and any(u.kind == "pair" for k, u in enumerate(airframe) if k not in taken):
@@ -381,12 +539,12 @@ def identify(model: LinearModel) -> ModeSet:
                 entry = (float(quantised_score(total / n_roots)), assignment)
                 if lowest >= ADMISSIBLE:
                     scored.append(entry)
-                    target_of[id(assignment)] = target
+                    target_of[id(assignment)] = t
                 else:
                     near.append(entry)  # admissible within the margin: a rival, never chosen
     notes: list[str] = []
     if not scored:
-        notes.append(f"the {model.axis} roots do not form the classical modes; all are reported as other modes")
+        notes.append(f"the {axis} roots do not form the classical modes; all are reported as other modes")
         best_score, best = 0.0, list[tuple[str, tuple[int, ...]]]()
         rivals = sorted(near, key=lambda t: -t[0])
     else:
@@ -400,10 +558,28 @@ def identify(model: LinearModel) -> ModeSet:
             f"{rivals[0][0]:.3f} against {best_score:.3f}, within the margin {AMBIGUITY_MARGIN}; "
             "participation factors are too similar"
         )
+    as_roots = [(name, tuple(i for k in ks for i in airframe[k].idx)) for name, ks in best]
+    return best_score, as_roots, target_of.get(id(best), -1), notes
 
-    if best:
-        present = {name for name, _ks in best}
-        for name in target_of[id(best)]:
+
+def _assemble(
+    axis: str,
+    best: _Assignment,
+    target: tuple[str, ...] | None,
+    best_score: float,
+    search_notes: tuple[str, ...] | list[str],
+    airframe: list[_Unit],
+    extra: list[_Unit],
+    lam: np.ndarray,
+    V: np.ndarray,
+    P: np.ndarray,
+    names: tuple[str, ...],
+) -> ModeSet:
+    """The :class:`ModeSet` of one system from its chosen assignment (eigenvalue indices)."""
+    notes = list(search_notes)
+    if best and target is not None:
+        present = {name for name, _idx in best}
+        for name in target:
             if name not in present:
                 notes.append(
                     f"no root fits the {name.replace('_', ' ')} (participation below {ADMISSIBLE}); "
@@ -411,9 +587,8 @@ def identify(model: LinearModel) -> ModeSet:
                 )
     modes: dict[str, Mode] = {}
     used: set[int] = set()
-    for name, ks in best:
-        idx = tuple(i for k in ks for i in airframe[k].idx)
-        used.update(ks)
+    for name, idx in best:
+        used.update(idx)
         modes[name] = _make_mode(name, idx, lam, V, P, names)
     if "roll_spiral" in modes:
         notes.append("roll and spiral roots have coalesced into a coupled roll-spiral oscillation")
@@ -438,14 +613,147 @@ def identify(model: LinearModel) -> ModeSet:
             notes.append("the short period is slower than the phugoid (assigned by participation, not frequency)")
     if "roll" in modes and "spiral" in modes and _speed(modes["roll"]) < _speed(modes["spiral"]):
         notes.append("the roll root is slower than the spiral root (assigned by participation)")
-    leftovers = [airframe[k] for k in range(len(airframe)) if k not in used] + extra
+    leftovers = [u for u in airframe if used.isdisjoint(u.idx)] + extra
     for n, u in enumerate(leftovers, start=1):
         kind = "oscillatory" if u.kind == "pair" else "real"
         m = modes[f"other_{kind}_{n}"] = _make_mode(f"other_{kind}_{n}", u.idx, lam, V, P, names)
         if m.participation:
             state, share = max(m.participation.items(), key=lambda kv: (kv[1], kv[0]))
             notes.append(f"{m.name.replace('_', ' ')}: mostly {state} (participation {share:.2f})")
-    return ModeSet(model.axis, modes, tuple(notes), best_score)
+    return ModeSet(axis, modes, tuple(notes), best_score)
+
+
+def _vectorised(
+    axis: str, lam: np.ndarray, P: np.ndarray, states: tuple[str, ...]
+) -> tuple[np.ndarray, dict[str, np.ndarray], np.ndarray, np.ndarray, np.ndarray]:
+    """The usual root patterns of four-state airframes, with array operations: the same
+    participation scores (:data:`_SCORERS` over the mean participation of a mode's roots,
+    rounded by :func:`quantised_score`) and the same admissibility rule as :func:`_search`.
+    A system is answered here only when one complete assignment is admissible and every
+    other assignment the search would enumerate (each one drawn from an option's slots)
+    scores below it by more than :data:`AMBIGUITY_MARGIN`: then the search would choose
+    the same assignment, with no ambiguity and no mode left out. Returns (answered,
+    columns, form, target, score); the other systems go to the search."""
+    N, n = lam.shape
+    done = np.zeros(N, dtype=bool)
+    cols = {m: np.full((N, 2), -1) for m in _SCORERS}
+    form = {m: np.zeros(N, dtype=np.int8) for m in _SCORERS}
+    target = np.full(N, -1)
+    score = np.zeros(N)
+    scale = np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
+    n_upper = (lam.imag > 1e-9 * scale).sum(axis=1)
+    n_real = (np.abs(lam.imag) <= 1e-9 * scale).sum(axis=1)
+    for (ax, pairs), options in _OPTIONS.items():
+        if ax != axis:
+            continue
+        rows = np.nonzero((n_upper == pairs) & (n_real == n - 2 * pairs))[0]
+        if rows.size == 0:
+            continue
+        Pr = P[rows]
+        full, high, complete = [], [], []
+        for _t, opt in options:
+            total = high_total = 0.0
+            ok = np.ones(rows.size, dtype=bool)
+            for name, slot in opt:
+                c = _slot_columns(slot, n)
+                part = np.mean([Pr[:, :, i] for i in c], axis=0)  # [rows, state]
+                s = quantised_score(np.asarray(_SCORERS[name]({st: part[:, r] for r, st in enumerate(states)}),
+                                               dtype=float))
+                total = total + s * len(c)
+                high_total = high_total + np.where(s >= ADMISSIBLE - AMBIGUITY_MARGIN, s * len(c), 0.0)
+                ok &= s >= ADMISSIBLE
+            full.append(quantised_score(total / n))
+            high.append(quantised_score(high_total / n))
+            complete.append(ok)
+        f, h, ok_all = np.array(full), np.array(high), np.array(complete)
+        best = np.argmax(np.where(ok_all, f, -np.inf), axis=0)
+        r = np.arange(rows.size)
+        top = f[best, r]
+        rival = np.where(np.arange(len(options))[:, None] == best[None, :], -np.inf, h).max(axis=0)
+        clear = ok_all[best, r] & (top - rival >= AMBIGUITY_MARGIN + _CLEAR)
+        for j, (t, opt) in enumerate(options):
+            sel = rows[clear & (best == j)]
+            if sel.size == 0:
+                continue
+            target[sel], score[sel], done[sel] = t, top[clear & (best == j)], True
+            for name, slot in opt:
+                c = _slot_columns(slot, n)
+                cols[name][sel, : len(c)] = c
+                form[name][sel] = {"pair": 1, "two": 2, "one": 3}[slot[0]]
+                if slot[0] == "two":  # the search's order of two real roots: by magnitude, then real part
+                    a, b = lam[sel, c[0]], lam[sel, c[1]]
+                    swap = (np.abs(a) > np.abs(b)) | ((np.abs(a) == np.abs(b)) & (a.real > b.real))
+                    cols[name][sel[swap]] = c[::-1]
+    return done, cols, form, target, score
+
+
+def _slot_columns(slot: tuple, n: int) -> tuple[int, ...]:
+    """The eigenvalue columns of a slot: a pair's upper root and its conjugate (sorted by
+    decreasing imaginary part, the conjugate of column c is column n-1-c)."""
+    return (slot[1], n - 1 - slot[1]) if slot[0] == "pair" else tuple(slot[1:])
+
+
+def identify_stack(stack: StackedModel, vectorised: bool = True) -> BatchModes:
+    """Identify the classical modes of every system of a stack (any states, with loop and
+    foreign states). The usual root patterns of four-state airframes are decided with array
+    operations (:func:`_vectorised`); every other system, and every system those cannot
+    decide beyond doubt, by the general assignment search (:func:`_search`) one by one.
+    ``vectorised=False`` sends every system to the search (the tests compare the two)."""
+    axis, states = stack.axis, stack.states
+    lam, V, P = stack_participation(stack.A)
+    order = np.argsort(-lam.imag, axis=1, kind="stable")
+    lam = np.take_along_axis(lam, order, axis=1)
+    P = np.take_along_axis(P, order[:, None, :], axis=2)
+    V = np.take_along_axis(V, order[:, None, :], axis=2)
+    N, n = lam.shape
+    usual = n == 4 and set(states) == set(_CANONICAL[axis]) and not stack.foreign_states and not stack.loop_states
+    if vectorised and usual:
+        done, cols, form, target, score = _vectorised(axis, lam, P, states)
+    else:
+        done = np.zeros(N, dtype=bool)
+        cols = {m: np.full((N, 2), -1) for m in _SCORERS}
+        form = {m: np.zeros(N, dtype=np.int8) for m in _SCORERS}
+        target, score = np.full(N, -1), np.zeros(N)
+    own = np.ones((N, n), dtype=bool)  # roots of this axis (not the other axis's, of a coupled model)
+    real = np.abs(lam.imag) <= 1e-9 * np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
+    notes: dict[int, tuple[str, ...]] = {}
+    for k in np.nonzero(~done)[0]:
+        airframe, extra, Pk = _airframe_units(lam[k], P[k], states, axis, stack.foreign_states, stack.loop_states)
+        score[k], best, target[k], found = _search(airframe, lam[k], Pk, states, axis)
+        notes[int(k)] = tuple(found)
+        kept = {i for u in airframe + extra for i in u.idx}
+        own[k] = [i in kept for i in range(n)]
+        real[k] = False
+        for u in airframe + extra:
+            real[k, list(u.idx)] = u.kind == "one"
+        for name, idx in best:
+            cols[name][k, : len(idx)] = idx
+            form[name][k] = 1 if len(idx) == 2 and not real[k, idx[0]] else (2 if len(idx) == 2 else 3)
+    wn, zeta, sigma, vector = {}, {}, {}, {}
+    rows = np.arange(N)
+    for name in _SCORERS:
+        c0, c1 = cols[name][:, 0], cols[name][:, 1]
+        a, b = lam[rows, c0], lam[rows, c1]
+        f = form[name]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            prod = a.real * b.real
+            w2 = np.where(prod > 0, np.sqrt(np.abs(prod)), np.nan)
+            mag = np.hypot(a.real, a.imag)  # what abs() of a Python complex gives, to the last bit (np.abs is not)
+            wn[name] = np.where(f == 1, mag, np.where(f == 2, w2, np.nan))
+            zeta[name] = np.where(f == 1, -a.real / mag, np.where(f == 2, -(a.real + b.real) / (2 * w2), np.nan))
+        sigma[name] = np.where(f == 1, a.real, np.where(f == 2, np.maximum(a.real, b.real),
+                                                        np.where(f == 3, a.real, np.nan)))
+        vector[name] = np.where((f == 1)[:, None], _phase_normalised(V[rows, :, c0]), np.nan)
+    roots = np.where(own, np.where(real, lam.real + 0j, lam), np.nan)
+    return BatchModes(
+        axis, states, form, wn, zeta, sigma, vector, roots, lam, V, P, cols, target, score, ~done, notes,
+        stack.foreign_states, stack.loop_states,
+    )
+
+
+def identify(model: LinearModel) -> ModeSet:
+    """Identify the classical modes of a longitudinal or lateral model (a stack of one)."""
+    return identify_stack(StackedModel.of([model])).modeset(0)
 
 
 def _speed(m: Mode) -> float:
@@ -462,13 +770,9 @@ def _make_mode(
 ) -> Mode:
     part = _unit_participation(P, idx, names)
     roots = [complex(lam[i]) for i in idx]
-    vec = None
     upper = max(idx, key=lambda i: lam[i].imag)
-    v = V[:, upper]
-    k = int(np.argmax(np.abs(v)))
-    if abs(v[k]) > 0:
-        v = v / v[k] * abs(v[k]) / np.linalg.norm(v)  # deterministic phase: largest entry real positive
-        vec = tuple(complex(x) for x in v)
+    v = _phase_normalised(V[:, upper])  # deterministic phase: largest entry real positive
+    vec = None if np.isnan(v).any() else tuple(complex(x) for x in v)
     return mode_from_roots(name, roots, participation=part, eigenvector=vec)
 
 

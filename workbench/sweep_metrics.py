@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .aircraft import FlightCondition
-from .batch import BatchModes, batch_modes
+from .modes import BatchModes, identify_stack
 from .roll import HORIZON, T_MAX, beyond_run
 from .sweep_models import StackedModel
 from .sweep_roll import roll_step_metrics
@@ -65,7 +65,6 @@ def _n_alpha(lon: StackedModel) -> np.ndarray:
 
 def _speed_divergence(b: BatchModes) -> np.ndarray:
     lam = b.eigenvalues
-    assert lam is not None
     scale = np.maximum(1.0, np.abs(lam).max(axis=1, keepdims=True))
     real = (np.abs(lam.imag) <= 1e-9 * scale) & (lam.real > 0)
     worst = np.where(real, lam.real, 0.0).max(axis=1)
@@ -184,10 +183,10 @@ def modal_metrics(
     out: dict[str, MetricArray] = {}
     modes: dict[str, BatchModes] = {}
     if lon is not None:
-        modes["longitudinal"] = batch_modes(lon.A, "longitudinal")
+        modes["longitudinal"] = identify_stack(lon)
         out.update(_lon_metrics(lon, modes["longitudinal"]))
     if lat is not None:
-        modes["lateral"] = batch_modes(lat.A, "lateral")
+        modes["lateral"] = identify_stack(lat)
         out.update(_lat_metrics(modes["lateral"]))
     return out, modes
 
