@@ -37,8 +37,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .analysis import ConditionAnalysis
-from .modes import Mode
-from .transfer import transfer_function
+from .modes import _FORM_NAME, ModeArrays
+from .sweep_models import StackedModel
+from .transfer import _REL
 from .units import G0
 
 __all__ = ["Metric", "METRICS", "PENDING", "DECLARED", "compute_metrics", "metric_unit"]
@@ -90,49 +91,230 @@ class _LowerBoundError(Exception):
         self.bound = bound
 
 
-def _mode(ca: ConditionAnalysis, name: str) -> Mode:
-    axis = "longitudinal" if name in ("short_period", "phugoid") else "lateral"
-    if axis not in ca.modes:
+# ------------------------------------------------------------------ modal metrics over arrays
+#
+# Each modal metric is written once, over N systems: a value array (finite, +inf for an
+# infinite value, NaN where not available) and a reason code per system. A sweep runs them
+# over its points; a condition (below, METRICS) is N = 1 of the same functions, its reason
+# codes spelled out with what the condition says (the mode set's notes, the value of n/alpha).
+
+_OK, _ABSENT, _NOT_OSC, _NO_WN, _NO_ZETA, _NO_STEADY, _NO_ALPHA, _NA_NOT_POS, _NO_BETA, _DIVERGENT = range(10)
+_NO_REAL_ZERO, _NO_PAIR_ZEROS = 10, 11
+
+
+@dataclass(frozen=True)
+class ModalValues:
+    """A modal metric over N systems: ``value`` where ``why`` is 0 (finite or +inf), NaN where
+    ``why`` gives the reason code."""
+
+    value: np.ndarray
+    why: np.ndarray
+
+
+def _values(value: np.ndarray, *reasons: tuple[np.ndarray, int]) -> ModalValues:
+    """The value where no reason applies; the first reason that applies otherwise."""
+    why = np.zeros(np.shape(value), dtype=np.int8)
+    for applies, code in reasons:
+        why = np.where((why == _OK) & applies, code, why).astype(np.int8)
+    return ModalValues(np.where(why == _OK, value, np.nan), why)
+
+
+def _present(b: ModeArrays, name: str) -> tuple[np.ndarray, int]:
+    return b.form[name] == 0, _ABSENT
+
+
+def _not_oscillatory(b: ModeArrays, name: str) -> tuple[np.ndarray, int]:
+    return b.form[name] != 1, _NOT_OSC
+
+
+def mode_wn(b: ModeArrays, name: str) -> ModalValues:
+    return _values(b.wn[name], _present(b, name), (np.isnan(b.wn[name]), _NO_WN))
+
+
+def mode_zeta(b: ModeArrays, name: str) -> ModalValues:
+    return _values(b.zeta[name], _present(b, name), (np.isnan(b.zeta[name]), _NO_ZETA))
+
+
+def time_to_double(sigma: np.ndarray) -> np.ndarray:
+    """ln 2 / sigma of a divergent root, +inf for a convergent one (NaN stays NaN)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t2 = math.log(2) / np.where(sigma > 0, sigma, 1.0)
+    return np.where(sigma > 0, t2, np.where(np.isnan(sigma), np.nan, np.inf))
+
+
+def mode_time_to_double(b: ModeArrays, name: str) -> ModalValues:
+    return _values(time_to_double(b.sigma[name]), _present(b, name))
+
+
+def mode_zeta_wn(b: ModeArrays, name: str) -> ModalValues:
+    """zeta * omega_n of an oscillatory mode (the decay rate of its envelope)."""
+    return _values(b.zeta[name] * b.wn[name], _present(b, name), _not_oscillatory(b, name))
+
+
+def n_alpha_of(lon: StackedModel) -> ModalValues:
+    """(V/g) q_ss / alpha_ss of the constant-speed short-period equations (the u state
+    removed) for a step elevator (the elevator's own lift included)."""
+    A, B = lon.A[:, 1:3, 1:3], lon.B[:, 1:3, 0]
+    steady = (np.linalg.matrix_rank(A) == 2) & np.any(B != 0, axis=1)
+    x = -np.linalg.solve(np.where(steady[:, None, None], A, np.eye(2)), B[:, :, None])[:, :, 0]
+    alpha, q = x[:, 0], x[:, 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        value = lon.V / G0 * q / np.where(alpha != 0, alpha, 1.0)
+    return _values(value, (~steady, _NO_STEADY), (alpha == 0, _NO_ALPHA))
+
+
+def cap_of(lon: StackedModel, b: ModeArrays) -> ModalValues:
+    """omega_sp^2/(n/alpha); an overdamped short period (two stable real roots) uses its
+    equivalent second-order frequency sqrt(lambda1 lambda2)."""
+    wn, na = mode_wn(b, "short_period"), n_alpha_of(lon)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        value = wn.value**2 / np.where(na.value > 0, na.value, 1.0)
+    return _values(value, (wn.why != _OK, wn.why), (na.why != _OK, na.why), (~(na.value > 0), _NA_NOT_POS))
+
+
+def phi_beta_of(lat: StackedModel, b: ModeArrays) -> ModalValues:
+    """|phi/beta| of the Dutch-roll eigenvector (body-axis bank angle over sideslip)."""
+    v = b.vector["dutch_roll"]
+    beta, phi = v[:, lat.states.index("beta")], v[:, lat.states.index("phi")]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        value = np.abs(phi / np.where(beta == 0, 1.0, beta))
+    return _values(value, _present(b, "dutch_roll"), _not_oscillatory(b, "dutch_roll"), (beta == 0, _NO_BETA))
+
+
+def cycles_to_tenth_of(b: ModeArrays) -> ModalValues:
+    """ln 10 / (2 pi) * sqrt(1 - zeta^2) / zeta of the Dutch roll (+inf undamped or unstable)."""
+    z = b.zeta["dutch_roll"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c = math.log(10) / (2 * math.pi) * np.sqrt(1 - z * z) / np.where(z > 0, z, 1.0)
+    return _values(np.where(z <= 0, np.inf, c), _present(b, "dutch_roll"), _not_oscillatory(b, "dutch_roll"))
+
+
+def roll_tau_of(b: ModeArrays) -> ModalValues:
+    """-1/lambda of a stable roll root."""
+    s = b.sigma["roll"]
+    with np.errstate(divide="ignore"):
+        value = -1.0 / np.where(s < 0, s, -1.0)
+    return _values(value, _present(b, "roll"), (~(s < 0), _DIVERGENT))
+
+
+def speed_divergence_of(b: ModeArrays) -> ModalValues:
+    """Time to double of the most divergent real root of the axis's modes (+inf if none)."""
+    r = b.roots
+    divergent = (r.imag == 0) & (r.real > 0)
+    worst = np.where(divergent, r.real, 0.0).max(axis=1, initial=0.0)
+    return _values(time_to_double(np.where(worst > 0, worst, 0.0)))
+
+
+def _charpoly(A: np.ndarray) -> np.ndarray:
+    """Characteristic polynomials [N, n+1] of a stack (np.poly's construction: from the
+    eigenvalues, real part kept)."""
+    lam = np.linalg.eigvals(A)
+    c = np.zeros((A.shape[0], A.shape[1] + 1), dtype=complex)
+    c[:, 0] = 1.0
+    for k in range(A.shape[1]):
+        c[:, 1 : k + 2] = c[:, 1 : k + 2] - lam[:, k : k + 1] * c[:, : k + 1]
+    return c.real
+
+
+def _numerator_zeros(stack: StackedModel, input: str, output: str) -> np.ndarray:
+    """Zeros [N, n] (NaN pads) of output(s)/input(s), output a state: the numerator
+    poly(A - B C) - poly(A) as scipy's ss2tf forms it, its coefficients trimmed as
+    transfer._trim does and its roots as np.roots finds them (companion matrix, roots at the
+    origin split off exactly)."""
+    A, B = stack.A, stack.B[:, :, stack.inputs.index(input)]
+    BC = np.zeros_like(A)
+    BC[:, :, stack.states.index(output)] = B
+    num = _charpoly(A - BC) - _charpoly(A)
+    N, width = num.shape
+    big = np.abs(num).max(axis=1, keepdims=True)
+    keep = np.abs(num) > _REL * big
+    lead = np.where(keep.any(axis=1), np.argmax(keep, axis=1), width - 1)
+    nonzero = num != 0
+    last = np.where(nonzero.any(axis=1), width - 1 - np.argmax(nonzero[:, ::-1], axis=1), width - 1)
+    out = np.full((N, width - 1), np.nan, dtype=complex)
+    for start, stop in set(zip(lead.tolist(), last.tolist())):
+        rows = np.nonzero((lead == start) & (last == stop))[0]
+        origin = width - 1 - max(stop, start)
+        out[rows, :origin] = 0.0
+        p = num[rows, start : max(stop, start) + 1]
+        deg = p.shape[1] - 1
+        if deg < 1:
+            continue
+        comp = np.zeros((rows.size, deg, deg))
+        comp[:, 0, :] = -p[:, 1:] / p[:, :1]
+        comp[:, np.arange(1, deg), np.arange(deg - 1)] = 1.0
+        out[rows, origin : origin + deg] = np.linalg.eigvals(comp)
+    return out
+
+
+def wsp_ttheta2_of(lon: StackedModel, b: ModeArrays) -> ModalValues:
+    """omega_sp * T_theta2, with 1/T_theta2 the faster stable real zero of theta/delta_e."""
+    z = _numerator_zeros(lon, "elevator", "theta")
+    real = (np.abs(z.imag) <= 1e-9 * np.maximum(1.0, np.abs(z))) & (z.real < 0)
+    fast = np.where(real, -z.real, -np.inf).max(axis=1, initial=-np.inf)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        value = b.wn["short_period"] / fast
+    return _values(value, _present(b, "short_period"), _not_oscillatory(b, "short_period"),
+                   (~np.isfinite(fast), _NO_REAL_ZERO))
+
+
+def wphi_wd_of(lat: StackedModel, b: ModeArrays) -> ModalValues:
+    """Natural frequency of the complex pair of zeros of phi/delta_a over the Dutch roll's."""
+    z = _numerator_zeros(lat, "aileron", "phi")
+    upper = z.imag > 1e-9 * np.maximum(1.0, np.abs(z))
+    one = upper.sum(axis=1) == 1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        value = np.where(upper, np.abs(z), 0.0).sum(axis=1) / b.wn["dutch_roll"]
+    return _values(value, _present(b, "dutch_roll"), _not_oscillatory(b, "dutch_roll"), (~one, _NO_PAIR_ZEROS))
+
+
+# ------------------------------------------------------------------ one condition: N = 1
+
+_AXIS_OF = {"short_period": "longitudinal", "phugoid": "longitudinal"}
+
+
+def _axis(ca: ConditionAnalysis, axis: str) -> tuple[StackedModel, ModeArrays]:
+    """The condition's model and modes of ``axis`` as stacks of one."""
+    if axis not in ca.modes or axis not in ca.models:
         raise _MissingError(ca.not_evaluated.get(axis, f"no {axis} model"))
-    ms = ca.modes[axis]
-    m = ms.modes.get(name)
-    if m is None:
-        why = "; ".join(ms.notes) or f"no {name.replace('_', ' ')} was identified"
-        raise _MissingError(f"no {name.replace('_', ' ')} mode ({why})")
-    return m
+    model = ca.models[axis]
+    return StackedModel.of([model]), ModeArrays.of([ca.modes[axis]], model.states)
 
 
-def _oscillatory(ca: ConditionAnalysis, name: str) -> Mode:
-    m = _mode(ca, name)
-    if m.form != "oscillatory":
-        raise _MissingError(f"the {name.replace('_', ' ')} is not oscillatory ({m.form.replace('_', ' ')})")
-    return m
+def _reason(ca: ConditionAnalysis, why: int, name: str, b: ModeArrays, lon: StackedModel | None = None) -> str:
+    """The words of reason code ``why`` for the condition's mode ``name``."""
+    label = name.replace("_", " ")
+    if why == _ABSENT:
+        ms = ca.modes[_AXIS_OF.get(name, "lateral")]
+        return f"no {label} mode ({'; '.join(ms.notes) or f'no {label} was identified'})"
+    if why == _NOT_OSC:
+        return f"the {label} is not oscillatory ({_FORM_NAME[int(b.form[name][0])].replace('_', ' ')})"
+    if why == _NA_NOT_POS:
+        assert lon is not None
+        return f"n/alpha is not positive ({float(n_alpha_of(lon).value[0]):.4g} per rad)"
+    return {
+        _NO_WN: f"the {label} has no natural frequency (one real root is unstable)",
+        _NO_ZETA: f"the {label} has no damping ratio (one real root is unstable)",
+        _NO_STEADY: "the constant-speed short-period equations have no steady state (or no elevator)",
+        _NO_ALPHA: "a step elevator changes no angle of attack at constant speed",
+        _NO_BETA: "the Dutch-roll eigenvector has no sideslip",
+        _DIVERGENT: "the roll mode is divergent",
+        _NO_REAL_ZERO: "theta/delta_e has no stable real zero (1/T_theta2)",
+        _NO_PAIR_ZEROS: "phi/delta_a has no complex pair of zeros",
+    }[why]
 
 
-def _wn(name: str) -> Callable[[ConditionAnalysis], float]:
+def _one(ca: ConditionAnalysis, v: ModalValues, name: str, b: ModeArrays, lon: StackedModel | None = None) -> float:
+    why = int(v.why[0])
+    if why != _OK:
+        raise _MissingError(_reason(ca, why, name, b, lon))
+    return float(v.value[0])
+
+
+def _of_mode(fn: Callable[[ModeArrays, str], ModalValues], name: str) -> Callable[[ConditionAnalysis], float]:
     def f(ca: ConditionAnalysis) -> float:
-        m = _mode(ca, name)
-        if m.wn is None:
-            raise _MissingError(f"the {name.replace('_', ' ')} has no natural frequency (one real root is unstable)")
-        return m.wn
-
-    return f
-
-
-def _zeta(name: str) -> Callable[[ConditionAnalysis], float]:
-    def f(ca: ConditionAnalysis) -> float:
-        m = _mode(ca, name)
-        if m.zeta is None:
-            raise _MissingError(f"the {name.replace('_', ' ')} has no damping ratio (one real root is unstable)")
-        return m.zeta
-
-    return f
-
-
-def _t2(name: str) -> Callable[[ConditionAnalysis], float]:
-    def f(ca: ConditionAnalysis) -> float:
-        t = _mode(ca, name).time_to_double
-        return math.inf if t is None else t
+        _s, b = _axis(ca, _AXIS_OF.get(name, "lateral"))
+        return _one(ca, fn(b, name), name, b)
 
     return f
 
@@ -140,74 +322,34 @@ def _t2(name: str) -> Callable[[ConditionAnalysis], float]:
 def n_alpha(ca: ConditionAnalysis) -> float:
     if "longitudinal" not in ca.models:
         raise _MissingError(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
-    m = ca.models["longitudinal"]
-    A, B = m.A[1:3, 1:3], m.B[1:3, 0]
-    if np.linalg.matrix_rank(A) < 2 or not np.any(B):
-        raise _MissingError("the constant-speed short-period equations have no steady state (or no elevator)")
-    alpha, q = -np.linalg.solve(A, B)
-    if alpha == 0:
-        raise _MissingError("a step elevator changes no angle of attack at constant speed")
-    return m.V / G0 * q / alpha
+    lon = StackedModel.of([ca.models["longitudinal"]])
+    return _one(ca, n_alpha_of(lon), "short_period", ModeArrays.of([], lon.states))
 
 
 def cap(ca: ConditionAnalysis) -> float:
-    """omega_sp^2/(n/alpha); an overdamped short period (two stable real roots) uses its
-    equivalent second-order frequency sqrt(lambda1 lambda2)."""
-    wn = _wn("short_period")(ca)
-    na = n_alpha(ca)
-    if na <= 0:
-        raise _MissingError(f"n/alpha is not positive ({na:.4g} per rad)")
-    return wn**2 / na
-
-
-def dr_zeta_wn(ca: ConditionAnalysis) -> float:
-    m = _oscillatory(ca, "dutch_roll")
-    assert m.wn is not None and m.zeta is not None
-    return m.zeta * m.wn
+    lon, b = _axis(ca, "longitudinal")
+    return _one(ca, cap_of(lon, b), "short_period", b, lon)
 
 
 def phi_beta(ca: ConditionAnalysis) -> float:
-    m = _oscillatory(ca, "dutch_roll")
-    v = m.eigenvector
-    assert v is not None
-    states = ca.models["lateral"].states
-    beta, phi = v[states.index("beta")], v[states.index("phi")]
-    if beta == 0:
-        raise _MissingError("the Dutch-roll eigenvector has no sideslip")
-    return abs(phi / beta)
+    lat, b = _axis(ca, "lateral")
+    return _one(ca, phi_beta_of(lat, b), "dutch_roll", b)
 
 
 def cycles_to_tenth(ca: ConditionAnalysis) -> float:
-    m = _oscillatory(ca, "dutch_roll")
-    z = m.zeta
-    assert z is not None
-    if z <= 0:
-        return math.inf
-    return math.log(10) / (2 * math.pi) * math.sqrt(1 - z * z) / z
+    _lat, b = _axis(ca, "lateral")
+    return _one(ca, cycles_to_tenth_of(b), "dutch_roll", b)
 
 
 def roll_tau(ca: ConditionAnalysis) -> float:
-    m = _mode(ca, "roll")
-    if not m.stable:
-        raise _MissingError("the roll mode is divergent")
-    assert m.tau is not None
-    return m.tau
-
-
-def rs_zeta_wn(ca: ConditionAnalysis) -> float:
-    m = _oscillatory(ca, "roll_spiral")
-    assert m.wn is not None and m.zeta is not None
-    return m.zeta * m.wn
+    _lat, b = _axis(ca, "lateral")
+    return _one(ca, roll_tau_of(b), "roll", b)
 
 
 def speed_divergence_t2(ca: ConditionAnalysis) -> float:
     """Time to double of the most divergent real longitudinal root (inf if none)."""
-    if "longitudinal" not in ca.modes:
-        raise _MissingError(ca.not_evaluated.get("longitudinal", "no longitudinal model"))
-    reals = [
-        e.real for m in ca.modes["longitudinal"].modes.values() for e in m.eigenvalues if e.imag == 0 and e.real > 0
-    ]
-    return math.log(2) / max(reals) if reals else math.inf
+    _lon, b = _axis(ca, "longitudinal")
+    return _one(ca, speed_divergence_of(b), "", b)
 
 
 def _airframe_numerator(ca: ConditionAnalysis, axis: str, what: str) -> None:
@@ -222,45 +364,34 @@ def _airframe_numerator(ca: ConditionAnalysis, axis: str, what: str) -> None:
 
 
 def wsp_ttheta2(ca: ConditionAnalysis) -> float:
-    """omega_sp * T_theta2, with 1/T_theta2 the faster real zero of theta/delta_e."""
     _airframe_numerator(ca, "longitudinal", "omega_sp T_theta2")
-    sp = _oscillatory(ca, "short_period")
-    tf = transfer_function(ca.models["longitudinal"], "elevator", "theta")
-    zeros = sorted(-z.real for z in tf.zeros if abs(z.imag) <= 1e-9 * max(1.0, abs(z)) and z.real < 0)
-    if not zeros:
-        raise _MissingError("theta/delta_e has no stable real zero (1/T_theta2)")
-    assert sp.wn is not None
-    return sp.wn / zeros[-1]
+    lon, b = _axis(ca, "longitudinal")
+    return _one(ca, wsp_ttheta2_of(lon, b), "short_period", b)
 
 
 def wphi_wd(ca: ConditionAnalysis) -> float:
     _airframe_numerator(ca, "lateral", "omega_phi/omega_d")
-    dr = _oscillatory(ca, "dutch_roll")
-    tf = transfer_function(ca.models["lateral"], "aileron", "phi")
-    zeros = [z for z in tf.zeros if z.imag > 1e-9 * max(1.0, abs(z))]
-    if len(zeros) != 1:
-        raise _MissingError("phi/delta_a has no complex pair of zeros")
-    assert dr.wn is not None
-    return abs(zeros[0]) / dr.wn
+    lat, b = _axis(ca, "lateral")
+    return _one(ca, wphi_wd_of(lat, b), "dutch_roll", b)
 
 
 # name: (function, unit)
 METRICS: dict[str, tuple[Callable[[ConditionAnalysis], float], str]] = {
-    "short_period.wn": (_wn("short_period"), "rad/s"),
-    "short_period.zeta": (_zeta("short_period"), "dimensionless"),
+    "short_period.wn": (_of_mode(mode_wn, "short_period"), "rad/s"),
+    "short_period.zeta": (_of_mode(mode_zeta, "short_period"), "dimensionless"),
     "n_alpha": (n_alpha, "1/rad"),
     "cap": (cap, "1/s^2"),
-    "phugoid.wn": (_wn("phugoid"), "rad/s"),
-    "phugoid.zeta": (_zeta("phugoid"), "dimensionless"),
-    "phugoid.time_to_double": (_t2("phugoid"), "s"),
-    "dutch_roll.wn": (_wn("dutch_roll"), "rad/s"),
-    "dutch_roll.zeta": (_zeta("dutch_roll"), "dimensionless"),
-    "dutch_roll.zeta_wn": (dr_zeta_wn, "rad/s"),
+    "phugoid.wn": (_of_mode(mode_wn, "phugoid"), "rad/s"),
+    "phugoid.zeta": (_of_mode(mode_zeta, "phugoid"), "dimensionless"),
+    "phugoid.time_to_double": (_of_mode(mode_time_to_double, "phugoid"), "s"),
+    "dutch_roll.wn": (_of_mode(mode_wn, "dutch_roll"), "rad/s"),
+    "dutch_roll.zeta": (_of_mode(mode_zeta, "dutch_roll"), "dimensionless"),
+    "dutch_roll.zeta_wn": (_of_mode(mode_zeta_wn, "dutch_roll"), "rad/s"),
     "dutch_roll.phi_beta": (phi_beta, "dimensionless"),
     "dutch_roll.cycles_to_tenth": (cycles_to_tenth, "dimensionless"),
     "roll.tau": (roll_tau, "s"),
-    "spiral.time_to_double": (_t2("spiral"), "s"),
-    "roll_spiral.zeta_wn": (rs_zeta_wn, "rad/s"),
+    "spiral.time_to_double": (_of_mode(mode_time_to_double, "spiral"), "s"),
+    "roll_spiral.zeta_wn": (_of_mode(mode_zeta_wn, "roll_spiral"), "rad/s"),
     "roll_numerator.wphi_wd": (wphi_wd, "dimensionless"),
     "speed_divergence.time_to_double": (speed_divergence_t2, "s"),
     "sp_numerator.wsp_ttheta2": (wsp_ttheta2, "dimensionless"),
