@@ -143,3 +143,139 @@ def test_split_short_period_findings_say_zeta_is_the_equivalent_pairs():
     assert t4["level"] == 1
     assert t4["margin"] == pytest.approx((2.0 - t4["value"]) / 2.0, rel=1e-6)
     assert t4["margin_in_unit"] == pytest.approx(2.0 - t4["value"], rel=1e-6)
+
+
+# ------------------------------------------ the array metrics on hand-built stacks
+#
+# Block-triangular models whose roots, steady states, eigenvectors and numerators are known in
+# closed form: every modal metric over N systems against the value worked out by hand.
+
+def _lon_stack(ks, F=((0.02, -1.0), (0.04, 0.0))):
+    """States (u, alpha, q, theta). The short period is the (alpha, q) block
+    [[-1, 1], [-4k, -2]] (s^2 + 3 s + 2 + 4k, not driven by u or theta); the (u, theta) block F
+    carries the phugoid, driven by alpha and q. The elevator acts on q only (-2): at constant
+    speed q = alpha in the steady state, so n/alpha = V/g = 2 with V = 2 g."""
+    from workbench.linear_model import LinearModel
+    from workbench.sweep_models import StackedModel
+    from workbench.units import G0
+
+    models = []
+    for k in ks:
+        A = np.zeros((4, 4))
+        A[1, 1:3], A[2, 1:3] = (-1.0, 1.0), (-4.0 * k, -2.0)
+        A[0, 0], A[0, 3], A[3, 0], A[3, 3] = F[0][0], F[0][1], F[1][0], F[1][1]
+        A[0, 1], A[3, 2] = -0.3, 0.1  # the phugoid block driven by the short period's states
+        B = np.array([[0.0], [0.0], [-2.0], [0.0]])
+        models.append(LinearModel("longitudinal", A, B, ("u", "alpha", "q", "theta"), ("elevator",), 2 * G0, 0.0,
+                                  0.0, "hand"))
+    return StackedModel.of(models)
+
+
+def test_cap_over_arrays_closed_form_including_an_overdamped_short_period():
+    """CAP = omega_sp^2 / (n/alpha) = (2 + 4k) / 2; k = -0.05 splits the short period into two
+    real roots whose product 1.8 is the equivalent omega^2 (CAP 0.9)."""
+    from workbench.metrics import cap_of, n_alpha_of
+    from workbench.modes import identify_stack
+
+    ks = (1.0, 2.0, 3.0, -0.05)
+    lon = _lon_stack(ks)
+    b = identify_stack(lon)
+    assert list(b.form["short_period"]) == [1, 1, 1, 2]
+    assert n_alpha_of(lon).value == pytest.approx([2.0] * 4, rel=1e-12)
+    assert cap_of(lon, b).value == pytest.approx([(2 + 4 * k) / 2 for k in ks], rel=1e-12)
+    assert b.zeta["short_period"][3] == pytest.approx(3 / (2 * math.sqrt(1.8)), rel=1e-12)
+
+
+def test_phugoid_and_speed_divergence_times_to_double_closed_form():
+    """Phugoid s^2 - 0.02 s + 0.04: sigma = 0.01, T2 = ln2/0.01, omega 0.2, zeta -0.05. A
+    speed root +0.1 (F diagonal): the phugoid is two real roots of opposite sign (no omega_n)
+    and the speed divergence doubles in ln2/0.1."""
+    from workbench.metrics import mode_time_to_double, mode_wn, speed_divergence_of
+    from workbench.modes import identify_stack
+
+    b = identify_stack(_lon_stack((1.0,)))
+    assert mode_time_to_double(b, "phugoid").value[0] == pytest.approx(math.log(2) / 0.01, rel=1e-9)
+    assert b.wn["phugoid"][0] == pytest.approx(0.2, rel=1e-12)
+    assert b.zeta["phugoid"][0] == pytest.approx(-0.05, rel=1e-9)
+    assert speed_divergence_of(b).value[0] == np.inf  # no real divergent root
+    b = identify_stack(_lon_stack((1.0,), F=((0.1, 0.0), (0.0, -0.5))))
+    assert b.form["phugoid"][0] == 2 and np.isnan(mode_wn(b, "phugoid").value[0])
+    assert speed_divergence_of(b).value[0] == pytest.approx(math.log(2) / 0.1, rel=1e-12)
+    assert mode_time_to_double(b, "phugoid").value[0] == pytest.approx(math.log(2) / 0.1, rel=1e-12)
+
+
+def _lat_stack(spirals):
+    """States (beta, p, r, phi). Dutch roll: the (beta, r) block D = [[-0.1, -1], [2, -0.2]]
+    (s^2 + 0.3 s + 2.02); roll: p_dot = -4 beta - 2 p + 0.5 r + 5 da (root -2); spiral: phi_dot
+    = p + s phi (root s). The rudder (0.3) acts on r. phi/da's numerator, worked out from the
+    triangular structure: 5 s^2 + 1.65 s + 11.315."""
+    from workbench.linear_model import LinearModel
+    from workbench.sweep_models import StackedModel
+
+    models = []
+    for s in spirals:
+        A = np.array([[-0.1, 0.0, -1.0, 0.0], [-4.0, -2.0, 0.5, 0.0], [2.0, 0.0, -0.2, 0.0], [0.0, 1.0, 0.0, s]])
+        B = np.array([[0.0, 0.0], [5.0, 0.0], [0.3, 0.3], [0.0, 0.0]])
+        models.append(LinearModel("lateral", A, B, ("beta", "p", "r", "phi"), ("aileron", "rudder"), 300.0, 0.0,
+                                  0.0, "hand"))
+    return StackedModel.of(models)
+
+
+def test_lateral_array_metrics_closed_form():
+    from workbench.metrics import (
+        cycles_to_tenth_of,
+        mode_time_to_double,
+        mode_zeta_wn,
+        phi_beta_of,
+        roll_tau_of,
+        wphi_wd_of,
+    )
+    from workbench.modes import identify_stack
+
+    lat = _lat_stack((0.05, -0.01))
+    b = identify_stack(lat)
+    assert mode_zeta_wn(b, "dutch_roll").value == pytest.approx([0.15, 0.15], rel=1e-12)
+    assert roll_tau_of(b).value == pytest.approx([0.5, 0.5], rel=1e-12)
+    t2 = mode_time_to_double(b, "spiral").value
+    assert t2[0] == pytest.approx(math.log(2) / 0.05, rel=1e-12) and t2[1] == np.inf
+    # phi/beta of the Dutch-roll eigenvector: (beta, r) from D, then p and phi from their rows
+    for k, s in enumerate((0.05, -0.01)):
+        lam = complex(-0.15, math.sqrt(2.02 - 0.15**2))
+        v_beta, v_r = 1.0, -(lam + 0.1)  # first row of (D - lam I) v = 0
+        v_p = (-4.0 * v_beta + 0.5 * v_r) / (lam + 2.0)
+        v_phi = v_p / (lam - s)
+        assert phi_beta_of(lat, b).value[k] == pytest.approx(abs(v_phi / v_beta), rel=1e-9)
+    z = 0.15 / math.sqrt(2.02)
+    assert cycles_to_tenth_of(b).value == pytest.approx(
+        [math.log(10) / (2 * math.pi) * math.sqrt(1 - z * z) / z] * 2, rel=1e-12
+    )
+    assert wphi_wd_of(lat, b).value == pytest.approx([math.sqrt(11.315 / 5 / 2.02)] * 2, rel=1e-9)
+    # an aileron acting on p alone does not excite the Dutch roll: the zeros cancel its poles
+    # (numerator 5 (s^2 + 0.3 s + 2.02)), omega_phi/omega_d = 1
+    pure = dataclasses.replace(lat, B=lat.B * np.array([0.0, 1.0, 0.0, 0.0])[None, :, None])
+    assert wphi_wd_of(pure, b).value == pytest.approx([1.0, 1.0], rel=1e-9)
+    # and with no aileron at all there are no zeros: not available, with its reason
+    none = dataclasses.replace(lat, B=lat.B * 0.0)
+    w = wphi_wd_of(none, b)
+    assert np.isnan(w.value).all() and (w.why > 0).all()
+
+
+def test_wsp_ttheta2_over_arrays_closed_form():
+    """theta/de of the hand model: theta_dot = 0.04 u + 0.1 q with u driven by alpha and theta;
+    checked against the zeros of the numerator sampled from C (sI - A)^-1 B det(sI - A)."""
+    from workbench.metrics import wsp_ttheta2_of
+    from workbench.modes import identify_stack
+
+    lon = _lon_stack((1.0, 2.0))
+    b = identify_stack(lon)
+    got = wsp_ttheta2_of(lon, b).value
+    for k in range(2):
+        A, B = lon.A[k], lon.B[k, :, 0]
+        s = np.linspace(-3, 3, 9) + 0.5j
+        num = [np.linalg.det(x * np.eye(4) - A) * np.linalg.solve(x * np.eye(4) - A, B)[3] for x in s]
+        coef = np.polyfit(s, num, 3)
+        coef = coef[np.argmax(np.abs(coef) > 1e-9 * np.abs(coef).max()) :]  # the fit's ~1e-17 s^3: none
+        assert len(coef) == 3  # -0.2 s^2 - 0.196 s + 0.028 (zeros -1.107 and +0.127)
+        zeros = np.roots(coef.real)
+        fast = max(-z.real for z in zeros if abs(z.imag) < 1e-6 and z.real < 0)
+        assert got[k] == pytest.approx(b.wn["short_period"][k] / fast, rel=1e-7)

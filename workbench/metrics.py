@@ -111,7 +111,7 @@ class ModalValues:
     why: np.ndarray
 
 
-def _values(value: np.ndarray, *reasons: tuple[np.ndarray, int]) -> ModalValues:
+def _values(value: np.ndarray, *reasons: tuple[np.ndarray, int | np.ndarray]) -> ModalValues:
     """The value where no reason applies; the first reason that applies otherwise."""
     why = np.zeros(np.shape(value), dtype=np.int8)
     for applies, code in reasons:
@@ -119,11 +119,11 @@ def _values(value: np.ndarray, *reasons: tuple[np.ndarray, int]) -> ModalValues:
     return ModalValues(np.where(why == _OK, value, np.nan), why)
 
 
-def _present(b: ModeArrays, name: str) -> tuple[np.ndarray, int]:
+def _present(b: ModeArrays, name: str) -> tuple[np.ndarray, int | np.ndarray]:
     return b.form[name] == 0, _ABSENT
 
 
-def _not_oscillatory(b: ModeArrays, name: str) -> tuple[np.ndarray, int]:
+def _not_oscillatory(b: ModeArrays, name: str) -> tuple[np.ndarray, int | np.ndarray]:
     return b.form[name] != 1, _NOT_OSC
 
 

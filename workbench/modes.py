@@ -625,7 +625,7 @@ def _assemble(
 
 def _vectorised(
     axis: str, lam: np.ndarray, P: np.ndarray, states: tuple[str, ...]
-) -> tuple[np.ndarray, dict[str, np.ndarray], np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, dict[str, np.ndarray], dict[str, np.ndarray], np.ndarray, np.ndarray]:
     """The usual root patterns of four-state airframes, with array operations: the same
     participation scores (:data:`_SCORERS` over the mean participation of a mode's roots,
     rounded by :func:`quantised_score`) and the same admissibility rule as :func:`_search`.
@@ -652,7 +652,8 @@ def _vectorised(
         Pr = P[rows]
         full, high, complete = [], [], []
         for _t, opt in options:
-            total = high_total = 0.0
+            total: Any = 0.0
+            high_total: Any = 0.0
             ok = np.ones(rows.size, dtype=bool)
             for name, slot in opt:
                 c = _slot_columns(slot, n)
