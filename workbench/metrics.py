@@ -163,10 +163,11 @@ def n_alpha_of(lon: StackedModel) -> ModalValues:
     return _values(value, (~steady, _NO_STEADY), (alpha == 0, _NO_ALPHA))
 
 
-def cap_of(lon: StackedModel, b: ModeArrays) -> ModalValues:
+def cap_of(lon: StackedModel, b: ModeArrays, na: ModalValues | None = None) -> ModalValues:
     """omega_sp^2/(n/alpha); an overdamped short period (two stable real roots) uses its
-    equivalent second-order frequency sqrt(lambda1 lambda2)."""
-    wn, na = mode_wn(b, "short_period"), n_alpha_of(lon)
+    equivalent second-order frequency sqrt(lambda1 lambda2). ``na``: n_alpha_of(lon), if
+    already computed."""
+    wn, na = mode_wn(b, "short_period"), n_alpha_of(lon) if na is None else na
     with np.errstate(divide="ignore", invalid="ignore"):
         value = wn.value**2 / np.where(na.value > 0, na.value, 1.0)
     return _values(value, (wn.why != _OK, wn.why), (na.why != _OK, na.why), (~(na.value > 0), _NA_NOT_POS))

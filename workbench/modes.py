@@ -731,20 +731,23 @@ def identify_stack(stack: StackedModel, vectorised: bool = True) -> BatchModes:
             cols[name][k, : len(idx)] = idx
             form[name][k] = 1 if len(idx) == 2 and not real[k, idx[0]] else (2 if len(idx) == 2 else 3)
     wn, zeta, sigma, vector = {}, {}, {}, {}
-    rows = np.arange(N)
     for name in _SCORERS:
-        c0, c1 = cols[name][:, 0], cols[name][:, 1]
-        a, b = lam[rows, c0], lam[rows, c1]
         f = form[name]
+        wn[name], zeta[name], sigma[name] = np.full(N, np.nan), np.full(N, np.nan), np.full(N, np.nan)
+        vector[name] = np.full((N, n), np.nan, dtype=complex)
+        at = np.nonzero(f)[0]  # only the systems that have the mode (most names are absent from most stacks)
+        if at.size == 0:
+            continue
+        a, b, f = lam[at, cols[name][at, 0]], lam[at, cols[name][at, 1]], f[at]
         with np.errstate(invalid="ignore", divide="ignore"):
             prod = a.real * b.real
             w2 = np.where(prod > 0, np.sqrt(np.abs(prod)), np.nan)
             mag = np.hypot(a.real, a.imag)  # what abs() of a Python complex gives, to the last bit (np.abs is not)
-            wn[name] = np.where(f == 1, mag, np.where(f == 2, w2, np.nan))
-            zeta[name] = np.where(f == 1, -a.real / mag, np.where(f == 2, -(a.real + b.real) / (2 * w2), np.nan))
-        sigma[name] = np.where(f == 1, a.real, np.where(f == 2, np.maximum(a.real, b.real),
-                                                        np.where(f == 3, a.real, np.nan)))
-        vector[name] = np.where((f == 1)[:, None], _phase_normalised(V[rows, :, c0]), np.nan)
+            wn[name][at] = np.where(f == 1, mag, np.where(f == 2, w2, np.nan))
+            zeta[name][at] = np.where(f == 1, -a.real / mag, np.where(f == 2, -(a.real + b.real) / (2 * w2), np.nan))
+        sigma[name][at] = np.where(f == 2, np.maximum(a.real, b.real), a.real)
+        osc = at[f == 1]
+        vector[name][osc] = _phase_normalised(V[osc, :, cols[name][osc, 0]])
     roots = np.where(own, np.where(real, lam.real + 0j, lam), np.nan)
     return BatchModes(
         axis, states, form, wn, zeta, sigma, vector, roots, lam, V, P, cols, target, score, ~done, notes,

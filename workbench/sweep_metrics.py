@@ -53,13 +53,14 @@ def _m(value: np.ndarray, unit: str, reason: str) -> MetricArray:
 
 
 def _lon_metrics(lon: StackedModel, b: ModeArrays) -> dict[str, MetricArray]:
+    na = n_alpha_of(lon)
     return {
         "short_period.wn": _m(mode_wn(b, "short_period").value, "rad/s",
                               "no short period with a natural frequency at these points"),
         "short_period.zeta": _m(mode_zeta(b, "short_period").value, "dimensionless",
                                 "no short period with a damping ratio"),
-        "n_alpha": _m(n_alpha_of(lon).value, "1/rad", "the constant-speed short-period equations have no steady state"),
-        "cap": _m(cap_of(lon, b).value, "1/s^2", "no short-period frequency, or n/alpha not positive"),
+        "n_alpha": _m(na.value, "1/rad", "the constant-speed short-period equations have no steady state"),
+        "cap": _m(cap_of(lon, b, na).value, "1/s^2", "no short-period frequency, or n/alpha not positive"),
         "phugoid.wn": _m(mode_wn(b, "phugoid").value, "rad/s", "no phugoid with a natural frequency"),
         "phugoid.zeta": _m(mode_zeta(b, "phugoid").value, "dimensionless", "no phugoid with a damping ratio"),
         "phugoid.time_to_double": _m(mode_time_to_double(b, "phugoid").value, "s", "no phugoid mode"),
