@@ -43,9 +43,9 @@ from .blocks import Engine, Surface
 from .blocks import EngineOut as EngineOutData
 from .linear_model import LinearModel
 from .manoeuvre import KT
+from .metric_values import MetricArray
 from .roll import RollRun, roll_run
 from .sweep import Points
-from .sweep_metrics import MetricArray
 from .sweep_models import StackedModel
 
 __all__ = [

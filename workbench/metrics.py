@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .analysis import ConditionAnalysis
-from .metric_errors import _InfiniteError, _LowerBoundError, _MissingError
+from .metric_values import _InfiniteError, _LowerBoundError, _MissingError
 from .modes import _FORM_NAME, ModeArrays
 from .performance import PERFORMANCE
 from .sweep_models import StackedModel

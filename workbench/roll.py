@@ -46,7 +46,7 @@ import numpy as np
 from .aircraft import FlightCondition
 from .blocks import Surface
 from .linear_model import LinearModel
-from .sweep_metrics import MetricArray
+from .metric_values import MetricArray
 from .sweep_models import StackedModel
 
 __all__ = [

@@ -23,8 +23,8 @@ import numpy as np
 
 from .catalogue import Case, Condition, Record, formula_names, unit_factor
 from .evaluate import _NEEDS, MARGIN_SCALES, _class_match, _needed, allowed_values
+from .metric_values import MetricArray
 from .metrics import DECLARED
-from .sweep_metrics import MetricArray
 
 __all__ = ["VectorFormula", "PointContext", "RecordArrays", "evaluate_record_arrays", "STATUS_CODES"]
 

@@ -9,10 +9,9 @@ reason string for those points.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from .metric_values import MetricArray
 from .metrics import (
     cap_of,
     cycles_to_tenth_of,
@@ -30,17 +29,6 @@ from .modes import BatchModes, ModeArrays, identify_stack
 from .sweep_models import StackedModel
 
 __all__ = ["MetricArray", "modal_metrics", "SWEPT_MODAL"]
-
-
-@dataclass(frozen=True)
-class MetricArray:
-    value: np.ndarray  # finite, +inf (infinite) or NaN (not available)
-    unit: str
-    reason: str = ""  # why NaN points are not available
-
-    @property
-    def available(self) -> np.ndarray:
-        return ~np.isnan(self.value)
 
 
 def _m(value: np.ndarray, unit: str, reason: str) -> MetricArray:

@@ -18,13 +18,14 @@ from .aircraft import Aircraft, FlightCondition
 from .catalogue import Catalogue, Record
 from .engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
 from .evaluate import applicable_records
+from .metric_values import MetricArray
 from .metrics import DECLARED, PENDING
 from .performance import RHO0
 from .pool import worker_pool
 from .roll import SWEPT_ROLL, roll_metrics, speed_range_tables
 from .sweep import Grid, Points, points
 from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
-from .sweep_metrics import SWEPT_MODAL, MetricArray, modal_metrics
+from .sweep_metrics import SWEPT_MODAL, modal_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
 
 __all__ = ["SweepJob", "SweepResult", "run_sweep", "BLOCK", "SWEPT", "swept_records"]
