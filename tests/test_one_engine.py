@@ -31,9 +31,9 @@ def _cases() -> list[tuple[str, str]]:
     out = []
     for path in sorted(DB.glob("*.yaml")):
         ac = load_aircraft(path)
-        out += [(str(path), c.id) for c in ac.conditions if not c.sas]
+        out += [(str(path), c.id) for c in ac.conditions]
     ss = load_aircraft(STATE_SPACE)
-    out += [(str(STATE_SPACE), c.id) for c in ss.conditions if c.state_space is not None and not c.sas]
+    out += [(str(STATE_SPACE), c.id) for c in ss.conditions if c.state_space is not None]
     return out
 
 
@@ -42,8 +42,13 @@ _CATALOGUE = load_catalogue()
 
 
 def _own_grid(fc):
-    return make_grid([Vary("speed", fc.V, fc.V, 1), Vary("altitude", fc.altitude, fc.altitude, 1),
-                      Vary("weight", fc.weight, fc.weight, 1)])
+    return make_grid(
+        [
+            Vary("speed", fc.V, fc.V, 1),
+            Vary("altitude", fc.altitude, fc.altitude, 1),
+            Vary("weight", fc.weight, fc.weight, 1),
+        ]
+    )
 
 
 def _one_point(ac, cid, grid=None):
@@ -55,9 +60,52 @@ def _one_point(ac, cid, grid=None):
 
 
 def test_every_embedded_kind_is_covered():
-    kinds = {("aero" if c.aero else "dimensional" if c.dimensional else "state_space")
-             for path, cid in CASES for c in [load_aircraft(path).condition(cid)]}
+    kinds = {
+        ("aero" if c.aero else "dimensional" if c.dimensional else "state_space")
+        for path, cid in CASES
+        for c in [load_aircraft(path).condition(cid)]
+    }
     assert kinds == {"aero", "dimensional", "state_space"} and len(CASES) >= 25
+    augmented = [(p, c) for p, c in CASES if load_aircraft(p).condition(c).sas]
+    throttle = [
+        (p, c) for p, c in augmented if any(lp.surface == "throttle" for lp in load_aircraft(p).condition(c).sas)
+    ]
+    assert len(augmented) >= 2 and throttle  # the yaw damper and the 747 autothrottle
+
+
+def test_yaw_damper_sweep_grades_the_augmented_dutch_roll():
+    """`workbench sweep boeing-747-yaw-damper` without --bare: the Dutch roll of the aircraft
+    with its yaw damper (Level 1 at the condition, as check says), not the bare airframe's."""
+    ac = load_aircraft(DB / "boeing-747-yaw-damper.yaml")
+    cid = "cruise-40kft"
+    fc = ac.condition(cid)
+    ca = analyse_condition(ac, fc)
+    zeta = ca.mode("dutch_roll").zeta
+    _held, res = _one_point(ac, cid)
+    assert float(res.metrics["dutch_roll.zeta"].value[0]) == pytest.approx(zeta, rel=1e-9)
+    assert int(res.findings["MIL-F-8785C 3.3.1.1"].level[0]) == 1
+    grid = _own_grid(fc)
+    bare = sweep_condition(ac, cid, bare=True, grid=grid)
+    recs, _skipped = swept_records(_CATALOGUE, ac.basis)
+    open_loop = run_sweep(SweepJob(ac, bare, grid, None, tuple(recs)))
+    bare_zeta = ca.bare().mode("dutch_roll").zeta
+    assert float(open_loop.metrics["dutch_roll.zeta"].value[0]) == pytest.approx(bare_zeta, rel=1e-9)
+    assert bare_zeta < 0.5 * zeta and int(open_loop.findings["MIL-F-8785C 3.3.1.1"].level[0]) > 1
+
+
+def test_a_throttle_loop_is_swept_at_its_own_point_only():
+    from workbench.errors import InputError
+
+    ac = next(
+        load_aircraft(p)
+        for p, c in CASES
+        if any(lp.surface == "throttle" for lp in load_aircraft(p).condition(c).sas or ())
+    )
+    fc = next(c for c in ac.conditions if any(lp.surface == "throttle" for lp in c.sas or ()))
+    grid = make_grid([Vary("speed", fc.V, fc.V + 10.0, 2)])
+    with pytest.raises(InputError, match="throttle loop"):
+        sweep_condition(ac, fc.id, grid=grid)
+    assert sweep_condition(ac, fc.id, bare=True, grid=grid).sas is None
 
 
 @pytest.mark.parametrize("path,cid", CASES, ids=[f"{Path(p).stem}:{c}" for p, c in CASES])
@@ -152,11 +200,20 @@ def test_dimensional_delta_rule(aid, cid):
     d["CL"] = d["CL"] + dCL
     st = given.inertia.rotated(given.alpha0, "stability").rotated(given.alpha0 - alpha, "body")
     k = W / given.weight
-    inertia = dataclasses.replace(st, axes="stability", Ixx=st.Ixx * k, Iyy=st.Iyy * k, Izz=st.Izz * k,
-                                  Ixz=st.Ixz * k)
-    at = dataclasses.replace(nd, V=V, altitude=h, weight=W, mass=given.mass * k, qbar=q, rho=given.rho * ratio,
-                             mach=given.mach * (V / given.V) * isa(given.altitude).a / isa(h).a, alpha0=alpha,
-                             aero=d, inertia=inertia)
+    inertia = dataclasses.replace(st, axes="stability", Ixx=st.Ixx * k, Iyy=st.Iyy * k, Izz=st.Izz * k, Ixz=st.Ixz * k)
+    at = dataclasses.replace(
+        nd,
+        V=V,
+        altitude=h,
+        weight=W,
+        mass=given.mass * k,
+        qbar=q,
+        rho=given.rho * ratio,
+        mach=given.mach * (V / given.V) * isa(given.altitude).a / isa(h).a,
+        alpha0=alpha,
+        aero=d,
+        inertia=inertia,
+    )
     for single, stacked in ((longitudinal, stacked_longitudinal), (lateral, stacked_lateral)):
         want_A = single(ac, given).A + (single(ac, at).A - single(ac, nd).A)
         want_B = single(ac, given).B + (single(ac, at).B - single(ac, nd).B)

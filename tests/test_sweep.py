@@ -451,18 +451,21 @@ def test_report_loads_in_chromium(tmp_path, capsys):
     assert run.stdout.count("<svg") >= 2 and "Level maps" in run.stdout
 
 
-def test_augmented_condition_needs_bare(tmp_path, capsys):
-    """The batched models have no loop states: a condition with sas loops is refused (one
-    line, exit 2, nothing written) unless --bare asks for the airframe with the loops open,
-    which then grades as check's bare findings do (Dutch roll Level 3, not the augmented 1)."""
+def test_augmented_condition_and_bare(tmp_path, capsys):
+    """A condition with sas loops is swept augmented (its yaw damper closed at every point:
+    the Dutch roll Level 1 at the condition's speed, as check says); --bare asks for the
+    airframe with the loops open, which then grades as check's bare findings do (Level 3)."""
     out = tmp_path / "o.json"
+    own = ["sweep", "boeing-747-yaw-damper", "--condition", "cruise-40kft", "--vary", "speed=235.9m/s:235.9m/s:1",
+           "--json", str(out), "--quiet"]
+    rc, _o, err = _run(own, capsys)
+    assert rc == 0, err
+    doc = json.loads(out.read_text())
+    swept = next(r for r in doc["requirements"] if r["requirement"] == "MIL-F-8785C 3.3.1.1")
+    assert swept["worst"]["level"] == 1
+    assert not any("loops (yaw damper) are open" in a for a in doc["assumptions"])
     args = ["sweep", "boeing-747-yaw-damper", "--condition", "cruise-40kft", "--vary", "speed=700ft/s:800ft/s:3",
             "--json", str(out), "--quiet"]
-    rc, _o, err = _run(args, capsys)
-    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
-    assert rc == 2 and len(lines) == 1 and "Traceback" not in err
-    assert "key 'sas'" in lines[0] and "yaw damper" in lines[0] and "--bare" in lines[0]
-    assert not out.exists()
     rc, _o, err = _run([*args, "--bare"], capsys)
     assert rc == 0, err
     doc = json.loads(out.read_text())

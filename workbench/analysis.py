@@ -19,7 +19,9 @@ from .linear_model import LinearModel, ModelError, lateral, longitudinal
 from .modes import ModeSet, identify, identify_closed_loop
 from .sas import Augmented, close
 
-__all__ = ["ConditionAnalysis", "analyse", "analyse_condition", "estimated_inputs_of"]
+__all__ = [
+    "ConditionAnalysis", "analyse", "analyse_condition", "estimated_inputs_of", "close_loops", "identify_augmented",
+]
 
 AXES = ("longitudinal", "lateral")
 
@@ -110,7 +112,7 @@ def _identify(ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel) 
         ) from None
 
 
-def _identify_augmented(ac: Aircraft, fc: FlightCondition, axis: str, aug: Augmented, bare: ModeSet) -> ModeSet:
+def identify_augmented(ac: Aircraft, fc: FlightCondition, axis: str, aug: Augmented, bare: ModeSet) -> ModeSet:
     try:
         with np.errstate(all="ignore"):
             return identify_closed_loop(aug.model, bare, aug.eigenvalues_scaled)
@@ -121,7 +123,7 @@ def _identify_augmented(ac: Aircraft, fc: FlightCondition, axis: str, aug: Augme
         ) from None
 
 
-def _close_loops(
+def close_loops(
     ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel, gains: dict[str, float]
 ) -> Augmented:
     loops = [lp for lp in fc.sas or () if lp.axis == axis]
@@ -181,13 +183,13 @@ def _analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float
         return ConditionAnalysis(ac, fc, bare, bare_modes, missing)
     _check_loop_axes(ac, fc, bare)
     augmented = {
-        axis: _close_loops(ac, fc, axis, m, gains or {})
+        axis: close_loops(ac, fc, axis, m, gains or {})
         for axis, m in bare.items()
         if any(lp.axis == axis for lp in fc.sas)
     }
     models = {axis: augmented[axis].model if axis in augmented else m for axis, m in bare.items()}
     modes = {
-        axis: _identify_augmented(ac, fc, axis, augmented[axis], bare_modes[axis]) if axis in augmented else ms
+        axis: identify_augmented(ac, fc, axis, augmented[axis], bare_modes[axis]) if axis in augmented else ms
         for axis, ms in bare_modes.items()
     }
     return ConditionAnalysis(ac, fc, models, modes, missing, bare, bare_modes, augmented)

@@ -36,6 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .aircraft import FlightCondition
 from .analysis import ConditionAnalysis
 from .metric_values import _InfiniteError, _LowerBoundError, _MissingError
 from .modes import _FORM_NAME, ModeArrays
@@ -44,7 +45,10 @@ from .sweep_models import StackedModel
 from .transfer import _REL
 from .units import G0
 
-__all__ = ["Metric", "METRICS", "PENDING", "DECLARED", "compute_metrics", "metric_unit"]
+__all__ = [
+    "Metric", "METRICS", "PENDING", "DECLARED", "STEADY", "compute_metrics", "metric_unit", "acting_loops",
+    "steady_not_computed",
+]
 
 
 @dataclass(frozen=True)
@@ -478,29 +482,40 @@ STEADY: dict[str, _Steady] = {
 }
 
 
-def _steady_view(ca: ConditionAnalysis, kind: _Steady) -> ConditionAnalysis | str:
-    """The analysis a steady-state metric is computed on, or why there is none.
-
-    A loop enters a steady state through gain * H(0) * (its input's steady value): nothing
-    with a washout (H(0) = 0), nothing when its input is zero in that steady state (speed in
-    a constant-speed pull-up, roll and yaw rate in straight flight), nothing when the
-    definition holds it open (the throttle in a throttle-fixed speed-stability test). When
-    no loop of the axis enters, the steady metric is the bare airframe's, exactly; otherwise
-    it needs the closed-loop steady-state solution, which this version does not compute."""
+def acting_loops(fc: FlightCondition, kind: _Steady) -> list[str]:
+    """The loops of ``fc`` that act in the steady state ``kind``: a loop enters a steady state
+    through gain * H(0) * (its input's steady value), so nothing with a washout (H(0) = 0),
+    nothing whose input is zero in that steady state (speed in a constant-speed pull-up, roll
+    and yaw rate in straight flight), nothing the definition holds open (the throttle in a
+    throttle-fixed speed-stability test)."""
     axis, zero_inputs, held_open = kind
-    if axis not in ca.augmented:
-        return ca
-    acting = [
+    return [
         lp.name
-        for lp in ca.condition.sas or ()
+        for lp in fc.sas or ()
         if lp.axis == axis and lp.washout is None and lp.input not in zero_inputs and lp.surface not in held_open
     ]
+
+
+def steady_not_computed(axis: str, acting: list[str]) -> str:
+    """Why a steady-state metric is not evaluated with the ``acting`` loops closed."""
+    return (
+        f"a steady state with the {axis} loop(s) {', '.join(acting)} closed (they act in this steady state) "
+        "needs the closed-loop steady-state solution, not computed by this version; the bare findings grade "
+        "the airframe"
+    )
+
+
+def _steady_view(ca: ConditionAnalysis, kind: _Steady) -> ConditionAnalysis | str:
+    """The analysis a steady-state metric is computed on, or why there is none: when no loop
+    of the axis acts in that steady state (:func:`acting_loops`) the steady metric is the bare
+    airframe's, exactly; otherwise it needs the closed-loop steady-state solution, which this
+    version does not compute. The sweep applies the same rule (``workbench.sweep_run``)."""
+    axis = kind[0]
+    if axis not in ca.augmented:
+        return ca
+    acting = acting_loops(ca.condition, kind)
     if acting:
-        return (
-            f"a steady state with the {axis} loop(s) {', '.join(acting)} closed (they act in this steady state) "
-            "needs the closed-loop steady-state solution, not computed by this version; the bare findings grade "
-            "the airframe"
-        )
+        return steady_not_computed(axis, acting)
     return ca.bare()
 
 

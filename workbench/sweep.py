@@ -50,8 +50,8 @@ condition's own dimensional model plus the change of the non-dimensional models 
 condition to the point (``sweep_models``), so at the own point it is the dimensional model
 itself. A ``state_space`` block cannot be re-scaled: a sweep of it evaluates its own point
 only (every ``--vary`` START = STOP at the condition's value, N = 1), any other grid is
-refused with the reason. A condition with ``sas`` loops is swept as its bare airframe
-(``--bare``) or refused.
+refused with the reason. A condition with ``sas`` loops is swept augmented (each point's
+loops closed on its airframe, as `check` does), or as its bare airframe with ``--bare``.
 """
 
 from __future__ import annotations
@@ -175,22 +175,28 @@ def sweep_condition(
     A state-space condition is held as it is, for a ``grid`` of its own point only (any
     other grid, or none given, is refused with the reason).
 
-    The batched models have no loop states, so a condition with ``sas`` loops is refused
-    unless ``bare`` asks for the airframe with its loops open (said in the assumptions)."""
+    A condition with ``sas`` loops is swept augmented: each point's loops are closed on its
+    airframe, as `check` closes them; ``bare`` asks for the airframe with its loops open
+    (said in the assumptions). A throttle loop needs the thrust column of the point's mass
+    matrix, which the sweep does not re-scale: such a condition is swept at its own point
+    only (any other grid is refused with the reason)."""
     fc = ac.condition(cid)
-    if fc.sas:
+    if fc.sas and bare:
         names = ", ".join(lp.name for lp in fc.sas)
-        if not bare:
-            raise InputError(
-                f"condition {cid!r} closes feedback loops ({names}); a sweep evaluates the airframe without them: "
-                "give --bare to sweep the bare airframe, or use `workbench check` / `workbench gain` for the "
-                "augmented aircraft",
-                file=ac.path or ac.id,
-                key="sas",
-            )
         fc = dataclasses.replace(
             fc, sas=None, derivation=(*fc.derivation, f"bare airframe: the condition's loops ({names}) are open")
         )
+    throttle = [lp.name for lp in fc.sas or () if lp.surface == "throttle"]
+    if throttle:
+        off = _off_condition(fc, grid, cg_ref) if grid is not None else None
+        if off is None or off:
+            raise InputError(
+                f"condition {cid!r} closes a throttle loop ({', '.join(throttle)}), whose thrust column the sweep does "
+                "not re-scale: sweep it at its own point only (each --vary START = STOP at the condition's value), "
+                "or give --bare to sweep the airframe with its loops open",
+                file=ac.path or ac.id,
+                key="sas",
+            )
     axes = (("longitudinal", fc.has_longitudinal), ("lateral", fc.has_lateral))
     missing = [axis for axis, given in axes if not given]
     if fc.aero is None and fc.state_space is not None:
@@ -369,10 +375,12 @@ def assumptions(
 ) -> list[str]:
     given = given_condition(ac, fc) if ac is not None and fc is not None else fc
     if fc is not None and fc.state_space is not None:
+        loops = [f"augmented: the condition's loops ({', '.join(lp.name for lp in fc.sas)}) closed as check closes them"]
         return [
             "the condition's state-space matrices (its own dynamic pressure, mass and inertias): "
             "evaluated at its own point only",
             *fc.derivation,
+            *(loops if fc.sas else []),
         ]
     out = [
         "anchored to the condition: at its own speed, altitude and weight every quantity is the condition's "
@@ -387,6 +395,12 @@ def assumptions(
         "inertias rotated by alpha - alpha_c",
         "Mach derivatives use the Mach number of each point",
     ]
+    if fc is not None and fc.sas:
+        out.append(
+            f"augmented: the condition's loops ({', '.join(lp.name for lp in fc.sas)}) closed on each point's "
+            "airframe as check closes them, their roots followed from the bare airframe's modes; steady-state "
+            "metrics (engine out) are the bare airframe's where no loop acts in that steady state, else not evaluated"
+        )
     if given is not None and given.dimensional is not None:
         out.append(
             "model at a point: the condition's dimensional model plus the change of the non-dimensional models "

@@ -25,7 +25,7 @@ from .metrics import (
     speed_divergence_of,
     wsp_ttheta2_of,
 )
-from .modes import BatchModes, ModeArrays, identify_stack
+from .modes import ModeArrays, identify_stack
 from .sweep_models import StackedModel
 
 __all__ = ["MetricArray", "modal_metrics", "SWEPT_MODAL"]
@@ -78,19 +78,19 @@ SWEPT_MODAL = (
 
 
 def modal_metrics(
-    lon: StackedModel | None, lat: StackedModel | None
-) -> tuple[dict[str, MetricArray], dict[str, BatchModes]]:
+    lon: StackedModel | None,
+    lat: StackedModel | None,
+    identified: dict[str, ModeArrays] | None = None,
+) -> tuple[dict[str, MetricArray], dict[str, ModeArrays]]:
+    """The sweep's modal metrics of the stacks; ``identified`` gives an axis's modes found
+    otherwise (closed loops, followed from the bare airframe one system at a time)."""
     out: dict[str, MetricArray] = {}
-    modes: dict[str, BatchModes] = {}
+    modes: dict[str, ModeArrays] = {}
+    given = identified or {}
     if lon is not None:
-        modes["longitudinal"] = identify_stack(lon)
+        modes["longitudinal"] = given.get("longitudinal") or identify_stack(lon)
         out.update(_lon_metrics(lon, modes["longitudinal"]))
     if lat is not None:
-        modes["lateral"] = identify_stack(lat)
+        modes["lateral"] = given.get("lateral") or identify_stack(lat)
         out.update(_lat_metrics(lat, modes["lateral"]))
     return out, modes
-
-
-# ------------------------------------------------------------------ roll performance
-
-#: metric -> bank-angle change (deg), as workbench.performance defines them

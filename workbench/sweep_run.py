@@ -15,11 +15,15 @@ from typing import Any
 import numpy as np
 
 from .aircraft import Aircraft, FlightCondition
+from .analysis import close_loops, identify_augmented
 from .catalogue import Catalogue, Record
 from .engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
 from .evaluate import applicable_records
+from .linear_model import lateral as lateral_of
+from .linear_model import longitudinal as longitudinal_of
 from .metric_values import MetricArray
-from .metrics import DECLARED, PENDING
+from .metrics import DECLARED, PENDING, STEADY, acting_loops, steady_not_computed
+from .modes import ModeArrays, identify_stack
 from .performance import RHO0
 from .pool import worker_pool
 from .roll import SWEPT_ROLL, roll_metrics, speed_range_tables
@@ -141,9 +145,12 @@ def evaluate_block(job: SweepJob, index: np.ndarray) -> SweepResult:
     with np.errstate(all="ignore"):
         lon: StackedModel | None = longitudinal(ac, P) if fc.has_longitudinal else None
         lat: StackedModel | None = lateral(ac, P) if fc.has_lateral else None
-        metrics, modes = modal_metrics(lon, lat)
-        metrics.update(roll_metrics(fc, lat))
-        metrics.update(engine_out_metrics(fc, P, lat))
+        closed = _closed_loops(ac, fc, P, {"longitudinal": lon, "lateral": lat})
+        c_lon, c_lat = (closed[a][0] if a in closed else m for a, m in (("longitudinal", lon), ("lateral", lat)))
+        metrics, modes = modal_metrics(c_lon, c_lat, {a: ms for a, (_m, ms) in closed.items()})
+        metrics.update(roll_metrics(fc, c_lat))
+        metrics.update(engine_out_metrics(fc, P, lat))  # a steady state: the bare airframe's (below)
+        _steady_states(fc, frozenset(closed), metrics)
     axes = frozenset(a for a, m in (("longitudinal", lon), ("lateral", lat)) if m is not None)
     for name in SWEPT:  # an axis without data: its metrics are not available
         if name not in metrics:
@@ -153,6 +160,44 @@ def evaluate_block(job: SweepJob, index: np.ndarray) -> SweepResult:
     ctx = _context(job, P, metrics, modes, axes)
     findings = {rec.id: evaluate_record_arrays(rec, grading, ctx) for rec, _doc, grading in job.records}
     return SweepResult(_flight(P), metrics, findings)
+
+
+def _closed_loops(
+    ac: Aircraft, fc: FlightCondition, P: Points, bare: dict[str, StackedModel | None]
+) -> dict[str, tuple[StackedModel, ModeArrays]]:
+    """Per axis with ``sas`` loops: the stack of closed-loop models and their modes. Closing
+    loops and following the closed-loop roots from the bare airframe's modes are per system
+    (``workbench.analysis``, exactly what `check` does), so they run point by point; the
+    closed systems of one axis have equal size and are stacked for the metrics."""
+    out: dict[str, tuple[StackedModel, ModeArrays]] = {}
+    for axis, stack in bare.items():
+        if stack is None or not any(lp.axis == axis for lp in fc.sas or ()):
+            continue
+        template = (longitudinal_of if axis == "longitudinal" else lateral_of)(ac, P.given)
+        assert template is not None
+        bare_modes = identify_stack(stack)
+        models, modesets = [], []
+        for i in range(stack.size):
+            aug = close_loops(ac, fc, axis, stack.model(i, template), {})
+            models.append(aug.model)
+            modesets.append(identify_augmented(ac, fc, axis, aug, bare_modes.modeset(i)))
+        closed = StackedModel.of(models)
+        out[axis] = (closed, ModeArrays.of(modesets, closed.states))
+    return out
+
+
+def _steady_states(fc: FlightCondition, closed: frozenset[str], metrics: dict[str, MetricArray]) -> None:
+    """A steady-state metric of an axis with loops: the bare airframe's when no loop acts in
+    that steady state, else not evaluated with the reason (``metrics.acting_loops``, the rule
+    `check` applies)."""
+    for name in list(metrics):
+        kind = STEADY.get(name)
+        if kind is None or kind[0] not in closed:
+            continue
+        acting = acting_loops(fc, kind)
+        if acting:
+            m = metrics[name]
+            metrics[name] = MetricArray(np.full(m.value.shape, np.nan), m.unit, steady_not_computed(kind[0], acting))
 
 
 _JOB: SweepJob | None = None
