@@ -375,7 +375,8 @@ def assumptions(
 ) -> list[str]:
     given = given_condition(ac, fc) if ac is not None and fc is not None else fc
     if fc is not None and fc.state_space is not None:
-        loops = [f"augmented: the condition's loops ({', '.join(lp.name for lp in fc.sas)}) closed as check closes them"]
+        names = ", ".join(lp.name for lp in fc.sas or ())
+        loops = [f"augmented: the condition's loops ({names}) closed as check closes them"]
         return [
             "the condition's state-space matrices (its own dynamic pressure, mass and inertias): "
             "evaluated at its own point only",
