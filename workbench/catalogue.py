@@ -3,7 +3,7 @@
 One YAML file per document. Each *record* is one paragraph (or one table of a
 paragraph): its id (document + paragraph), title, the metrics it constrains, where it
 applies, and its limits per Level — numbers, or formulas in the metrics evaluated by
-:mod:`simpleeval` (never ``eval``). A record may hold several *cases* (e.g. one per
+:class:`Formulas` (an evaluator of a small grammar, never ``eval``). A record may hold several *cases* (e.g. one per
 Category and Class group); the first whose applicability matches a condition is used.
 
 This module only reads and validates; :mod:`workbench.evaluate` applies the records.
@@ -23,9 +23,9 @@ import stat
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from types import SimpleNamespace
 from typing import Annotated, Any, Literal
 
+import numpy as np
 import yaml
 from pydantic import (
     BaseModel,
@@ -37,7 +37,6 @@ from pydantic import (
     field_validator,
     model_validator,
 )
-from simpleeval import EvalWithCompoundTypes, InvalidExpression
 
 from .aircraft import CLASSES, PHASES
 from .database import data_dir
@@ -57,6 +56,8 @@ __all__ = [
     "VARIABLES",
     "FUNCTIONS",
     "formula_names",
+    "Formulas",
+    "FormulaValue",
 ]
 
 
@@ -127,8 +128,7 @@ def formula_names(expr: str) -> set[str]:
 MAX_FORMULA_CHARS = 400
 MAX_FORMULA_NODES = 200
 
-#: the syntax a formula may use: what both evaluators (simpleeval here and in
-#: :mod:`workbench.evaluate`, the numpy walk of :mod:`workbench.sweep_eval`) implement alike
+#: the syntax a formula may use: what :class:`Formulas`, the one evaluator, implements
 _GRAMMAR = (
     ast.Expression, ast.BinOp, ast.UnaryOp, ast.BoolOp, ast.Compare, ast.IfExp, ast.Call, ast.Name,
     ast.Attribute, ast.Constant, ast.Load, ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow, ast.USub,
@@ -204,6 +204,271 @@ def _check_text_literals(tree: ast.Expression, expr: str) -> None:
     for node in ast.walk(tree):
         if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in compared:
             raise ValueError(f"formula {_short(expr)}: the text {node.value!r} is not compared with anything")
+
+
+# ------------------------------------------------------------------ the evaluator
+# One evaluator of the grammar above for every reader of a formula: the load-time trial
+# below, check (one point) and the sweep (a block of points). It walks the syntax tree over
+# arrays of points (never ``eval``) with Python's rules point by point: ``and``/``or`` return
+# an operand and stop at the first that decides, ``x if t else y`` and a comparison chain
+# evaluate only what Python would, a division by zero or a square root of a negative number
+# is an error at that point only, a power of a base or exponent above MAX_POWER is refused
+# (as simpleeval did), a truth value or a text is not a number. Integers are taken as floats
+# (``'III' * 2``, a text repeated, is an error here).
+
+NUM, BOOL, TEXT, COMPLEX = 0, 1, 2, 3
+KIND_NAMES = ("float", "bool", "str", "complex")
+MAX_POWER = 4_000_000
+
+
+@dataclass
+class FormulaValue:
+    """A formula's value at every point: the number (0/1 for a truth value), the kind
+    (NUM, BOOL, TEXT, COMPLEX) and, where some point holds text, the text."""
+
+    num: np.ndarray
+    kind: np.ndarray
+    text: np.ndarray | None = None
+
+
+_ORDER = (ast.Lt, ast.LtE, ast.Gt, ast.GtE)
+_CMP = {ast.Lt: np.less, ast.LtE: np.less_equal, ast.Gt: np.greater, ast.GtE: np.greater_equal,
+        ast.Eq: np.equal, ast.NotEq: np.not_equal}  # fmt: skip
+_SYMBOL = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**", ast.Lt: "<", ast.LtE: "<=",
+           ast.Gt: ">", ast.GtE: ">=", ast.USub: "-", ast.UAdd: "+"}  # fmt: skip
+
+
+class Formulas:
+    """Evaluate formulas at ``n`` points. ``names`` maps a name (``dutch_roll.wn`` as it is
+    written) to a number, an array of ``n`` numbers (NaN: not known at that point, so the
+    name is undefined there), a text, or an earlier :class:`FormulaValue`; ``lookup`` gives
+    a name not in ``names`` (None: undefined). ``error`` holds, per point, the index in
+    ``errors`` of the first error met there (-1: none): the point is not evaluated."""
+
+    def __init__(self, names: dict[str, Any], n: int, lookup: Any = None) -> None:
+        self.names = dict(names)
+        self.n = n
+        self.lookup = lookup
+        self.error = np.full(n, -1, dtype=np.int32)
+        self.errors: list[str] = []
+        self._active = np.ones(n, dtype=bool)
+
+    # -- use
+
+    def value(self, expr: str) -> FormulaValue:
+        tree = _parse_formula(expr)
+        with np.errstate(all="ignore"):
+            return self._eval(tree.body)
+
+    def let(self, key: str, expr: str) -> None:
+        self.names[key] = self.value(expr)
+
+    def number(self, expr: str) -> np.ndarray:
+        """The formula's number at every point; where it is not one (a truth value, a text,
+        NaN) the point gets the error ``'expr' is not a number``."""
+        v = self.value(expr)
+        self.fail(v.kind != NUM, f"{expr!r} is not a number")
+        self.fail(np.isnan(v.num), f"{expr!r} is not a number (NaN)")
+        return v.num
+
+    def fail(self, mask: Any, message: str) -> None:
+        """Record ``message`` at the points of ``mask`` being evaluated that have no error yet."""
+        mask = np.broadcast_to(np.asarray(mask, dtype=bool), (self.n,)) & self._active & (self.error < 0)
+        if mask.any():
+            if message not in self.errors:
+                self.errors.append(message)
+            self.error[mask] = self.errors.index(message)
+
+    # -- values
+
+    def _full(self, x: Any, kind: int = NUM) -> FormulaValue:
+        return FormulaValue(np.broadcast_to(np.asarray(x, dtype=float), (self.n,)), np.full(self.n, kind, np.int8))
+
+    def _text(self, s: str) -> FormulaValue:
+        return FormulaValue(np.zeros(self.n), np.full(self.n, TEXT, np.int8), np.full(self.n, s, dtype=object))
+
+    def _of(self, raw: Any, name: str) -> FormulaValue:
+        if isinstance(raw, FormulaValue):
+            return raw
+        if isinstance(raw, str):
+            return self._text(raw)
+        v = self._full(raw)
+        self.fail(np.isnan(v.num), f"{name!r} is not defined")
+        return v
+
+    def _truth(self, v: FormulaValue) -> np.ndarray:
+        t = v.num != 0  # NaN is true, as in Python
+        if v.text is not None:
+            t = np.where(v.kind == TEXT, v.text.astype(bool), t)
+        return t | (v.kind == COMPLEX)
+
+    def _pick(self, mask: np.ndarray, a: FormulaValue, b: FormulaValue) -> FormulaValue:
+        text = None
+        if a.text is not None or b.text is not None:
+            text = np.where(mask, a.text if a.text is not None else "", b.text if b.text is not None else "")
+        return FormulaValue(np.where(mask, a.num, b.num), np.where(mask, a.kind, b.kind), text)
+
+    def _type_error(self, mask: np.ndarray, message: str) -> None:
+        self.fail(mask, message)
+
+    def _numeric(self, op: str, *vs: FormulaValue) -> None:
+        """A text (or complex number) where arithmetic needs a number: a type error there."""
+        for v in vs:
+            self._type_error(v.kind == TEXT, f"unsupported operand type for {op}: 'str'")
+            self._type_error(v.kind == COMPLEX, f"unsupported operand type for {op}: 'complex'")
+
+    # -- the tree
+
+    def _eval(self, node: ast.AST) -> FormulaValue:
+        return getattr(self, "_" + type(node).__name__)(node)
+
+    def _Constant(self, node: ast.Constant) -> FormulaValue:
+        return self._text(node.value) if isinstance(node.value, str) else self._full(node.value)
+
+    def _Name(self, node: ast.Name) -> FormulaValue:
+        return self._named(node.id)
+
+    def _Attribute(self, node: ast.Attribute) -> FormulaValue:
+        assert isinstance(node.value, ast.Name)
+        return self._named(f"{node.value.id}.{node.attr}")
+
+    def _named(self, name: str) -> FormulaValue:
+        if name in self.names:
+            raw = self.names[name]
+        else:
+            raw = self.lookup(name) if self.lookup is not None else None
+            if raw is not None:
+                self.names[name] = raw
+        if raw is None:
+            self.fail(True, f"{name!r} is not defined")
+            return self._full(np.nan)
+        return self._of(raw, name)
+
+    def _BinOp(self, node: ast.BinOp) -> FormulaValue:
+        a, b = self._eval(node.left), self._eval(node.right)
+        op = type(node.op)
+        if op is ast.Add and a.text is not None and b.text is not None:  # text + text: a text
+            both = (a.kind == TEXT) & (b.kind == TEXT)
+            out = self._full(a.num + b.num)
+            out.kind = np.where(both, TEXT, out.kind).astype(np.int8)
+            out.text = np.where(both, a.text + b.text, "")
+            self._numeric("+", *(FormulaValue(x.num, np.where(both, NUM, x.kind)) for x in (a, b)))
+            return out
+        self._numeric(_SYMBOL[op], a, b)
+        x, y = a.num, b.num
+        kind = NUM
+        if op is ast.Add:
+            out = x + y
+        elif op is ast.Sub:
+            out = x - y
+        elif op is ast.Mult:
+            out = x * y
+        elif op is ast.Div:
+            self.fail(y == 0, "float division by zero")
+            out = x / np.where(y == 0, 1.0, y)
+        else:
+            self.fail((np.abs(x) > MAX_POWER) | (np.abs(y) > MAX_POWER),
+                      f"a power of a number above {MAX_POWER} is not evaluated")  # fmt: skip
+            self.fail((x == 0) & (y < 0), "0.0 cannot be raised to a negative power")
+            out = np.power(x, y)
+            complex_ = (x < 0) & np.isfinite(y) & (y != np.round(y))  # Python gives a complex number
+            self.fail(np.isinf(out) & np.isfinite(x) & np.isfinite(y), "(34, 'Numerical result out of range')")
+            result = self._full(out)
+            result.kind = np.where(complex_, COMPLEX, kind).astype(np.int8)
+            return result
+        return self._full(out)
+
+    def _UnaryOp(self, node: ast.UnaryOp) -> FormulaValue:
+        v = self._eval(node.operand)
+        if isinstance(node.op, ast.Not):
+            return self._full(~self._truth(v), BOOL)
+        self._numeric(f"unary {_SYMBOL[type(node.op)]}", v)
+        return self._full(-v.num if isinstance(node.op, ast.USub) else v.num)
+
+    def _compare(self, op: type, a: FormulaValue, b: FormulaValue) -> np.ndarray:
+        a_text, b_text = a.kind == TEXT, b.kind == TEXT
+        out = _CMP[op](a.num, b.num)
+        if a.text is not None and b.text is not None:
+            both = a_text & b_text
+            if both.any():
+                out = np.where(both, _CMP[op](a.text.astype(str), b.text.astype(str)), out)
+        mixed = a_text ^ b_text
+        if op in _ORDER:
+            self._type_error(mixed, f"'{_SYMBOL[op]}' not supported between 'str' and a number")
+            self._type_error((a.kind == COMPLEX) | (b.kind == COMPLEX), f"'{_SYMBOL[op]}' not supported for 'complex'")
+        else:  # a text never equals a number
+            out = np.where(mixed, op is ast.NotEq, out)
+        return out
+
+    def _Compare(self, node: ast.Compare) -> FormulaValue:
+        left = self._eval(node.left)
+        result = np.ones(self.n, dtype=bool)
+        saved = self._active
+        try:
+            for op, comp in zip(node.ops, node.comparators):
+                self._active = saved & result  # a chain stops at its first false link
+                right = self._eval(comp)
+                result = np.where(self._active, self._compare(type(op), left, right), result)
+                left = right
+        finally:
+            self._active = saved
+        return self._full(result, BOOL)
+
+    def _BoolOp(self, node: ast.BoolOp) -> FormulaValue:
+        out = self._eval(node.values[0])
+        saved = self._active
+        try:
+            for operand in node.values[1:]:
+                t = self._truth(out)
+                going = t if isinstance(node.op, ast.And) else ~t  # the points the operand decides
+                self._active = saved & going
+                out = self._pick(going, self._eval(operand), out)
+        finally:
+            self._active = saved
+        return out
+
+    def _IfExp(self, node: ast.IfExp) -> FormulaValue:
+        t = self._truth(self._eval(node.test))
+        saved = self._active
+        try:
+            self._active = saved & t
+            a = self._eval(node.body)
+            self._active = saved & ~t
+            b = self._eval(node.orelse)
+        finally:
+            self._active = saved
+        return self._pick(t, a, b)
+
+    def _Call(self, node: ast.Call) -> FormulaValue:
+        assert isinstance(node.func, ast.Name)
+        name = node.func.id
+        args = [self._eval(a) for a in node.args]
+        if name in ("min", "max"):
+            if len(args) < 2:
+                self.fail(True, f"{name}() of one number")
+                return self._full(np.nan)
+            out = args[0]
+            for b in args[1:]:  # Python's: the first of the equal ones
+                take = self._compare(ast.Lt if name == "min" else ast.Gt, b, out)
+                out = self._pick(take, b, out)
+            return out
+        if len(args) != 1:
+            self.fail(True, f"{name}() takes exactly one argument ({len(args)} given)")
+            return self._full(np.nan)
+        (v,) = args
+        self._numeric(f"{name}()", v)
+        x = v.num
+        if name == "abs":
+            return self._full(np.abs(x))
+        if name == "sqrt":
+            self.fail(x < 0, "math domain error")
+            return self._full(np.sqrt(np.where(x < 0, 0.0, x)))
+        if name == "log":
+            self.fail(x <= 0, "math domain error")
+            return self._full(np.log(np.where(x <= 0, 1.0, x)))
+        out = np.exp(x)
+        self.fail(np.isinf(out) & np.isfinite(x), "math range error")
+        return self._full(out)
 
 
 def _limit(raw: Any) -> float | str:
@@ -602,15 +867,7 @@ _CATEGORY_PHASE = {"A": "CO", "B": "CR", "C": "PA"}
 
 
 def _trial_names(trial: dict[str, float], klass: str, category: str) -> dict[str, Any]:
-    groups: dict[str, dict[str, float]] = {}
-    names: dict[str, Any] = {}
-    for key in DECLARED:
-        head, _, tail = key.partition(".")
-        if tail:
-            groups.setdefault(head, {})[tail] = trial["metric"]
-        else:
-            names[key] = trial["metric"]
-    names.update({head: SimpleNamespace(**attrs) for head, attrs in groups.items()})
+    names: dict[str, Any] = dict.fromkeys(DECLARED, trial["metric"])
     names.update(
         n_L=trial["n_L"], weight=trial["weight"], altitude=trial["altitude"], inf=math.inf,
         aircraft_class=klass, category=category, phase=_CATEGORY_PHASE[category],
@@ -622,18 +879,19 @@ class _TrialError(ValueError):
     pass
 
 
-def _trial_value(ev: EvalWithCompoundTypes, expr: str, tree: ast.Expression) -> float | None:
-    """The formula's value at one trial point: None where it raises (a division by zero at an
+def _trial_value(ev: Formulas, expr: str) -> float | None:
+    """The formula's value at one trial point: None where it fails (a division by zero at an
     edge is the grader's not-evaluated), refused where it gives no number or NaN."""
-    try:
-        value = ev.eval(expr, previously_parsed=tree.body)
-    except (InvalidExpression, ArithmeticError, TypeError, ValueError, AttributeError, KeyError):
+    ev.error[:] = -1  # each formula on its own
+    value = ev.value(expr)
+    if ev.error[0] >= 0:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise _TrialError(f"formula {_short(expr)} gives {type(value).__name__}, not a number")
-    if math.isnan(value):
+    kind = int(value.kind[0])
+    if kind != NUM:
+        raise _TrialError(f"formula {_short(expr)} gives {KIND_NAMES[kind]}, not a number")
+    if math.isnan(value.num[0]):
         raise _TrialError(f"formula {_short(expr)} gives NaN")
-    return float(value)
+    return float(value.num[0])
 
 
 def _token_admits(token: str, klass: str) -> bool:
@@ -665,11 +923,11 @@ def _trial_checks(rec: Record, levels_doc: bool) -> None:
     evaluated: dict[tuple[str, str], bool] = {("let", k): False for k in let_trees}
     evaluated.update({("limit", e): False for e in formulas})
     for trial, klass, category in points:
-        ev = EvalWithCompoundTypes(names=_trial_names(trial, klass, category), functions=dict(FUNCTIONS))
+        ev = Formulas(_trial_names(trial, klass, category), 1)
         lets_ok = True
         for key, expr in rec.let.items():
             try:
-                v = _trial_value(ev, expr, let_trees[key])
+                v = _trial_value(ev, expr)
             except _TrialError as exc:
                 raise _RecordError(rec.id, f"let.{key}", str(exc)) from None
             if v is None:
@@ -695,7 +953,7 @@ def _trial_checks(rec: Record, levels_doc: bool) -> None:
                         lim = getattr(c, b)
                         if isinstance(lim, str):
                             try:
-                                vals[b] = _trial_value(ev, lim, formulas[lim])
+                                vals[b] = _trial_value(ev, lim)
                             except _TrialError as exc:
                                 raise _RecordError(rec.id, f"{where}.{b}", str(exc)) from None
                             evaluated[("limit", lim)] = evaluated[("limit", lim)] or vals[b] is not None

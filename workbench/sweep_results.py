@@ -27,10 +27,10 @@ import numpy as np
 
 from . import __version__
 from .catalogue import Catalogue
+from .evaluate import FAIL, NA, NE, PASS, STATUS_CODES, WORSE, RecordArrays
 from .metrics import DECLARED
 from .results import _round, quantity
 from .sweep import Grid, assumptions
-from .sweep_eval import FAIL, NA, NE, PASS, STATUS_CODES, WORSE, RecordArrays
 from .sweep_run import FLIGHT_UNITS, SWEPT, SweepJob, SweepResult
 
 __all__ = ["sweep_document", "sweep_table", "table_bytes", "grade_grid", "grade_label"]

@@ -16,14 +16,13 @@ import numpy as np
 
 from .aircraft import Aircraft, FlightCondition
 from .catalogue import Catalogue, Record
-from .evaluate import applicable_records
+from .evaluate import PointContext, RecordArrays, applicable_records, evaluate_record_arrays
 from .metrics import DECLARED, PENDING
 from .performance import RHO0
 from .pool import worker_pool
 from .roll import speed_range_tables
 from .sweep import Grid, Points, points
 from .sweep_engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
-from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
 from .sweep_metrics import SWEPT_MODAL, SWEPT_ROLL, MetricArray, modal_metrics, roll_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
 
@@ -103,6 +102,7 @@ def _context(job: SweepJob, P: Points, metrics: dict[str, MetricArray], modes: d
         n_L=fc.limits.n_limit if fc.limits is not None else None,
         part23_category=ac.part23_category,
         propulsion=("propeller" if any(e.propeller for e in engines) else "jet") if engines else None,
+        not_computed="not computed by the sweep",
     )
 
 
