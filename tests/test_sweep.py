@@ -11,16 +11,15 @@ import numpy as np
 import pytest
 import yaml
 from conftest import SUBPROCESS_LIMIT
-from simpleeval import EvalWithCompoundTypes
 
 from workbench.aircraft import load_aircraft
 from workbench.atmosphere import isa
-from workbench.catalogue import FUNCTIONS, load_catalogue
+from workbench.catalogue import BOOL, NUM, Formulas, load_catalogue
 from workbench.cli import main
 from workbench.database import embedded_path
+from workbench.evaluate import STATUS_CODES, WORSE
 from workbench.linear_model import lateral, longitudinal
 from workbench.sweep import Vary, make_grid, parse_vary, points, sweep_condition
-from workbench.sweep_eval import STATUS_CODES, WORSE, VectorFormula
 from workbench.sweep_models import lateral as stacked_lateral
 from workbench.sweep_models import longitudinal as stacked_longitudinal
 from workbench.sweep_run import SweepJob, run_sweep, swept_records
@@ -239,8 +238,25 @@ def test_cg_shift_of_converted_cd_q():
     assert P.aero["CL_q"][1] == pytest.approx(d["CL_q"] - 2 * 0.1 * d["CL_alpha"], rel=1e-12)
 
 
-def test_vector_formula_matches_simpleeval():
-    """Every limit formula of the catalogue, over arrays, equals simpleeval point by point."""
+def _python(expr: str, scalar: dict):
+    """Python's own value of a (trusted, shipped or test-written) formula at one point: the
+    reference the one evaluator follows point by point. Never used by the workbench."""
+    from types import SimpleNamespace
+
+    names: dict = {"min": min, "max": max, "abs": abs, "sqrt": math.sqrt, "log": math.log, "exp": math.exp}
+    groups: dict = {}
+    for k, v in scalar.items():
+        head, dot, tail = k.partition(".")
+        if dot:
+            groups.setdefault(head, {})[tail] = float(v)
+        else:
+            names[k] = float(v) if isinstance(v, np.floating) else v
+    names.update({h: SimpleNamespace(**a) for h, a in groups.items()})
+    return eval(expr, {"__builtins__": {}}, names)  # noqa: S307 - the test's reference
+
+
+def test_formulas_match_python_on_the_catalogue():
+    """Every limit formula of the catalogue, over arrays, equals Python point by point."""
     cat = load_catalogue()
     rng = np.random.default_rng(3)
     n = 50
@@ -255,36 +271,67 @@ def test_vector_formula_matches_simpleeval():
         names = {m: rng.uniform(0.1, 30.0, n) for m in rec.metrics}
         names.update(n_L=3.5, weight=rng.uniform(2000, 9000, n), altitude=rng.uniform(0, 3e4, n))
         names.update(aircraft_class="III", category="C", phase="PA", inf=math.inf)
-        ev = VectorFormula(dict(names), n)
+        ev = Formulas(names, n)
         for key, expr in rec.let.items():
-            ev.names[key] = ev(expr)
+            ev.let(key, expr)
         for expr in exprs:
-            got = np.broadcast_to(ev(expr), (n,))
+            got = ev.number(expr)
+            assert (ev.error < 0).all(), (rec.id, expr, ev.errors)
             for k in range(n):
-                scalar = {}
-                for name, v in names.items():
-                    scalar[name] = v[k] if isinstance(v, np.ndarray) else v
-                se = EvalWithCompoundTypes(names=_namespaced(scalar), functions=dict(FUNCTIONS))
+                scalar = {name: v[k] if isinstance(v, np.ndarray) else v for name, v in names.items()}
                 for key, lexpr in rec.let.items():
-                    se.names[key] = se.eval(lexpr)
-                assert got[k] == pytest.approx(se.eval(expr), rel=1e-12), (rec.id, expr)
+                    scalar[key] = _python(lexpr, scalar)
+                assert got[k] == pytest.approx(_python(expr, scalar), rel=1e-12), (rec.id, expr)
             seen += 1
     assert seen >= 20
 
 
-def _namespaced(flat: dict) -> dict:
-    from types import SimpleNamespace
+@pytest.mark.parametrize(
+    "expr",
+    [
+        "1 / x", "sqrt(x)", "log(x)", "exp(x * 100)", "x ** 0.5", "x ** y", "10.0 ** (x * 100)",
+        "x if x > 0 else 1 / y", "y > 0 and 1 / y", "y == 0 or 1 / y", "0 < x < 1 / y", "not x",
+        "min(x, y)", "max(x > 0, y)", "abs(-x) + (x > y)", "x > 0", "1 / (x - x) if y > 5 else y",
+        "aircraft_class == 'III' and x", "category < 'B'", "phase + category", "aircraft_class + 1",
+        "-aircraft_class", "min(x)",
+    ],
+)  # fmt: skip
+def test_formulas_follow_python_point_by_point(expr):
+    """Over points where Python raises at some and not others (a zero, a negative number, a
+    short-circuit that skips the failing operand), the evaluator fails at exactly those
+    points and elsewhere gives Python's value and kind (a truth value is not a number)."""
+    x = np.array([-2.0, -0.5, 0.0, 0.5, 3.0, 7.0, 12.0, -12.0])
+    y = np.array([0.0, 2.0, -1.0, 0.0, 9.0, 2.5, 0.0, 3.0])
+    names = {"x": x, "y": y, "aircraft_class": "III", "category": "C", "phase": "PA", "inf": math.inf}
+    ev = Formulas(names, x.size)
+    v = ev.value(expr)
+    for k in range(x.size):
+        try:
+            want = _python(expr, {n: a[k] if isinstance(a, np.ndarray) else a for n, a in names.items()})
+        except (ArithmeticError, ValueError, TypeError):
+            assert ev.error[k] >= 0, (expr, k)
+            continue
+        if isinstance(want, complex):  # a negative number to a fractional power: not a number
+            assert v.kind[k] != NUM and ev.error[k] < 0, (expr, k)
+            continue
+        assert ev.error[k] < 0, (expr, k, ev.errors)
+        if isinstance(want, str):
+            assert v.text is not None and v.text[k] == want
+            continue
+        assert v.kind[k] == (BOOL if isinstance(want, bool) else NUM), (expr, k)
+        assert v.num[k] == pytest.approx(float(want), rel=1e-15), (expr, k)
 
-    out: dict = {}
-    groups: dict = {}
-    for k, v in flat.items():
-        head, dot, tail = k.partition(".")
-        if dot:
-            groups.setdefault(head, {})[tail] = float(v)
-        else:
-            out[k] = float(v) if isinstance(v, np.floating) else v
-    out.update({h: SimpleNamespace(**a) for h, a in groups.items()})
-    return out
+
+def test_formulas_refuse_huge_powers():
+    """A base or an exponent above 4,000,000 is refused at every point (simpleeval's rule,
+    kept: a formula may not make the machine compute a huge power)."""
+    ev = Formulas({"x": np.array([0.5, 2.0, 5e6])}, 3)
+    ev.value("x ** 5000000")
+    ev.value("x ** 2")
+    assert list(ev.error >= 0) == [True, True, True]
+    ev = Formulas({"x": np.array([0.5, 2.0, 5e6])}, 3)
+    ev.value("x ** 2")
+    assert list(ev.error >= 0) == [False, False, True]
 
 
 def test_deterministic_across_runs_and_workers(tmp_path, capsys):

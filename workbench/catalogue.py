@@ -232,8 +232,10 @@ class FormulaValue:
 
 
 _ORDER = (ast.Lt, ast.LtE, ast.Gt, ast.GtE)
-_CMP = {ast.Lt: np.less, ast.LtE: np.less_equal, ast.Gt: np.greater, ast.GtE: np.greater_equal,
-        ast.Eq: np.equal, ast.NotEq: np.not_equal}  # fmt: skip
+_CMP: dict[type[ast.cmpop], Any] = {
+    ast.Lt: np.less, ast.LtE: np.less_equal, ast.Gt: np.greater, ast.GtE: np.greater_equal,
+    ast.Eq: np.equal, ast.NotEq: np.not_equal,
+}  # fmt: skip
 _SYMBOL = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**", ast.Lt: "<", ast.LtE: "<=",
            ast.Gt: ">", ast.GtE: ">=", ast.USub: "-", ast.UAdd: "+"}  # fmt: skip
 
@@ -349,11 +351,11 @@ class Formulas:
         op = type(node.op)
         if op is ast.Add and a.text is not None and b.text is not None:  # text + text: a text
             both = (a.kind == TEXT) & (b.kind == TEXT)
-            out = self._full(a.num + b.num)
-            out.kind = np.where(both, TEXT, out.kind).astype(np.int8)
-            out.text = np.where(both, a.text + b.text, "")
+            joined = self._full(a.num + b.num)
+            joined.kind = np.where(both, TEXT, joined.kind).astype(np.int8)
+            joined.text = np.where(both, a.text + b.text, "")
             self._numeric("+", *(FormulaValue(x.num, np.where(both, NUM, x.kind)) for x in (a, b)))
-            return out
+            return joined
         self._numeric(_SYMBOL[op], a, b)
         x, y = a.num, b.num
         kind = NUM
@@ -385,7 +387,7 @@ class Formulas:
         self._numeric(f"unary {_SYMBOL[type(node.op)]}", v)
         return self._full(-v.num if isinstance(node.op, ast.USub) else v.num)
 
-    def _compare(self, op: type, a: FormulaValue, b: FormulaValue) -> np.ndarray:
+    def _compare(self, op: type[ast.cmpop], a: FormulaValue, b: FormulaValue) -> np.ndarray:
         a_text, b_text = a.kind == TEXT, b.kind == TEXT
         out = _CMP[op](a.num, b.num)
         if a.text is not None and b.text is not None:

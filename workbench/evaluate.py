@@ -391,12 +391,13 @@ def _check(cond: Condition, ev: Formulas, value: np.ndarray) -> _CheckArrays:
     for lim, sign in ((lo, 1.0), (hi, -1.0)):
         if lim is None:
             continue
-        # value - lim for a minimum, lim - value for a maximum; positive inside, +/-inf where
-        # exactly one of them is infinite, no distance (NaN) where both are
-        dist = np.where(np.isinf(lim) & np.isinf(value), np.nan, sign * (value - lim))
-        norm = np.maximum(np.abs(lim), scale)
-        norm = np.where(norm > 0, norm, factor)
-        pairs.append((np.where(np.isinf(dist), dist, dist / norm), dist))
+        with np.errstate(all="ignore"):  # inf - inf: no distance, set below
+            # value - lim for a minimum, lim - value for a maximum; positive inside, +/-inf
+            # where exactly one of them is infinite, no distance (NaN) where both are
+            dist = np.where(np.isinf(lim) & np.isinf(value), np.nan, sign * (value - lim))
+            norm = np.maximum(np.abs(lim), scale)
+            norm = np.where(norm > 0, norm, factor)
+            pairs.append((np.where(np.isinf(dist), dist, dist / norm), dist))
     margin, dist, _at = _first_min(pairs, n)
     return _CheckArrays(cond, lo, hi, ok, margin, dist)
 
@@ -565,8 +566,11 @@ def evaluate_record_arrays(rec: Record, grading: str, ctx: PointContext, detail:
 def point_context(ctx: Context) -> PointContext:
     """The one point of ``ctx`` as arrays of one."""
     metrics = {
-        k: MetricArray(np.array([math.inf if m.infinite and m.value is None else np.nan if m.value is None else m.value]),
-                       m.unit, m.reason or "")  # fmt: skip
+        k: MetricArray(
+            np.array([math.inf if m.infinite and m.value is None else np.nan if m.value is None else m.value]),
+            m.unit,
+            m.reason or "",
+        )  # fmt: skip
         for k, m in ctx.metrics.items()
     }
     one = lambda v: np.array([np.nan if v is None else v], dtype=float)  # noqa: E731
