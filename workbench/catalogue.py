@@ -3,10 +3,12 @@
 One YAML file per document. Each *record* is one paragraph (or one table of a
 paragraph): its id (document + paragraph), title, the metrics it constrains, where it
 applies, and its limits per Level — numbers, or formulas in the metrics evaluated by
-:class:`Formulas` (an evaluator of a small grammar, never ``eval``). A record may hold several *cases* (e.g. one per
-Category and Class group); the first whose applicability matches a condition is used.
+:class:`Formulas` (a walk of a small grammar over arrays of points, never ``eval``). A
+record may hold several *cases* (e.g. one per Category and Class group); the first whose
+applicability matches a condition is used.
 
-This module only reads and validates; :mod:`workbench.evaluate` applies the records.
+This module reads and validates (every formula evaluated at trial points by the same
+:class:`Formulas` the grader uses); :mod:`workbench.evaluate` applies the records.
 A malformed catalogue raises :class:`CatalogueError` naming the file, the record and
 the key, like a bad aircraft file.
 """
@@ -275,7 +277,10 @@ class Formulas:
 
     def fail(self, mask: Any, message: str) -> None:
         """Record ``message`` at the points of ``mask`` being evaluated that have no error yet."""
-        mask = np.broadcast_to(np.asarray(mask, dtype=bool), (self.n,)) & self._active & (self.error < 0)
+        mask = np.asarray(mask, dtype=bool)
+        if not mask.any():
+            return
+        mask = mask & self._active & (self.error < 0)
         if mask.any():
             if message not in self.errors:
                 self.errors.append(message)
@@ -284,7 +289,10 @@ class Formulas:
     # -- values
 
     def _full(self, x: Any, kind: int = NUM) -> FormulaValue:
-        return FormulaValue(np.broadcast_to(np.asarray(x, dtype=float), (self.n,)), np.full(self.n, kind, np.int8))
+        a = np.asarray(x, dtype=float)
+        if a.shape != (self.n,):
+            a = np.full(self.n, a)
+        return FormulaValue(a, np.full(self.n, kind, np.int8))
 
     def _text(self, s: str) -> FormulaValue:
         return FormulaValue(np.zeros(self.n), np.full(self.n, TEXT, np.int8), np.full(self.n, s, dtype=object))
@@ -316,6 +324,8 @@ class Formulas:
     def _numeric(self, op: str, *vs: FormulaValue) -> None:
         """A text (or complex number) where arithmetic needs a number: a type error there."""
         for v in vs:
+            if not v.kind.any():  # numbers only (the common case)
+                continue
             self._type_error(v.kind == TEXT, f"unsupported operand type for {op}: 'str'")
             self._type_error(v.kind == COMPLEX, f"unsupported operand type for {op}: 'complex'")
 
