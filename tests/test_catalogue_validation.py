@@ -152,6 +152,14 @@ REFUSED: dict[str, tuple[object, list[str]]] = {
         _doc(levels=_lv(L1=[_c(min="dutch_roll.wn > 1")])),
         ["gives bool, not a number"],
     ),
+    "formula giving a complex number": (
+        _doc(levels=_lv(L1=[_c(min="(n_L - 10) ** 0.5")])),
+        ["gives complex, not a number"],
+    ),
+    "formula of a huge integer power": (  # once an OverflowError out of the loader
+        _doc(levels=_lv(L1=[_c(min="10 ** 400")])),
+        ["cannot be evaluated at any trial point"],
+    ),
     "formula never evaluable": (
         _doc(levels=_lv(L1=[_c(min="1 / (n_L - n_L)")])),
         ["cannot be evaluated at any trial point"],

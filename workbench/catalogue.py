@@ -321,13 +321,22 @@ class Formulas:
     def _type_error(self, mask: np.ndarray, message: str) -> None:
         self.fail(mask, message)
 
-    def _numeric(self, op: str, *vs: FormulaValue) -> None:
-        """A text (or complex number) where arithmetic needs a number: a type error there."""
+    def _numeric(self, op: str, *vs: FormulaValue, complex_ok: bool = False) -> None:
+        """A text (or a complex number, but in arithmetic) where a number is needed: a type
+        error there."""
         for v in vs:
             if not v.kind.any():  # numbers only (the common case)
                 continue
             self._type_error(v.kind == TEXT, f"unsupported operand type for {op}: 'str'")
-            self._type_error(v.kind == COMPLEX, f"unsupported operand type for {op}: 'complex'")
+            if not complex_ok:
+                self._type_error(v.kind == COMPLEX, f"unsupported operand type for {op}: 'complex'")
+
+    def _complex(self, out: FormulaValue, *vs: FormulaValue) -> FormulaValue:
+        """Arithmetic on a complex number gives one (not a number, as Python's)."""
+        for v in vs:
+            if v.kind.any():
+                out.kind = np.where(v.kind == COMPLEX, COMPLEX, out.kind).astype(np.int8)
+        return out
 
     # -- the tree
 
@@ -366,9 +375,8 @@ class Formulas:
             joined.text = np.where(both, a.text + b.text, "")
             self._numeric("+", *(FormulaValue(x.num, np.where(both, NUM, x.kind)) for x in (a, b)))
             return joined
-        self._numeric(_SYMBOL[op], a, b)
+        self._numeric(_SYMBOL[op], a, b, complex_ok=True)
         x, y = a.num, b.num
-        kind = NUM
         if op is ast.Add:
             out = x + y
         elif op is ast.Sub:
@@ -386,16 +394,16 @@ class Formulas:
             complex_ = (x < 0) & np.isfinite(y) & (y != np.round(y))  # Python gives a complex number
             self.fail(np.isinf(out) & np.isfinite(x) & np.isfinite(y), "(34, 'Numerical result out of range')")
             result = self._full(out)
-            result.kind = np.where(complex_, COMPLEX, kind).astype(np.int8)
-            return result
-        return self._full(out)
+            result.kind = np.where(complex_, COMPLEX, NUM).astype(np.int8)
+            return self._complex(result, a, b)
+        return self._complex(self._full(out), a, b)
 
     def _UnaryOp(self, node: ast.UnaryOp) -> FormulaValue:
         v = self._eval(node.operand)
         if isinstance(node.op, ast.Not):
             return self._full(~self._truth(v), BOOL)
-        self._numeric(f"unary {_SYMBOL[type(node.op)]}", v)
-        return self._full(-v.num if isinstance(node.op, ast.USub) else v.num)
+        self._numeric(f"unary {_SYMBOL[type(node.op)]}", v, complex_ok=True)
+        return self._complex(self._full(-v.num if isinstance(node.op, ast.USub) else v.num), v)
 
     def _compare(self, op: type[ast.cmpop], a: FormulaValue, b: FormulaValue) -> np.ndarray:
         a_text, b_text = a.kind == TEXT, b.kind == TEXT
