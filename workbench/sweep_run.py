@@ -16,14 +16,14 @@ import numpy as np
 
 from .aircraft import Aircraft, FlightCondition
 from .catalogue import Catalogue, Record
+from .engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
 from .evaluate import PointContext, RecordArrays, applicable_records, evaluate_record_arrays
 from .metrics import DECLARED, PENDING
 from .performance import RHO0
 from .pool import worker_pool
-from .roll import speed_range_tables
+from .roll import SWEPT_ROLL, roll_metrics, speed_range_tables
 from .sweep import Grid, Points, points
-from .sweep_engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
-from .sweep_metrics import SWEPT_MODAL, SWEPT_ROLL, MetricArray, modal_metrics, roll_metrics
+from .sweep_metrics import SWEPT_MODAL, MetricArray, modal_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
 
 __all__ = ["SweepJob", "SweepResult", "run_sweep", "BLOCK", "SWEPT", "swept_records"]
@@ -115,7 +115,7 @@ def _flight(P: Points) -> dict[str, np.ndarray]:
         "mach": P.mach,
         "qbar": P.qbar,
         "equivalent_airspeed": P.V * np.sqrt(P.rho / RHO0),
-        "CL": P.aero["CL"],
+        "CL": P.CL,
         "alpha": np.degrees(P.alpha0),
     }
 
