@@ -14,11 +14,11 @@ from workbench.aircraft import load_aircraft
 from workbench.analysis import analyse_condition
 from workbench.atmosphere import isa
 from workbench.catalogue import load_catalogue
+from workbench.evaluate import STATUS_CODES, WORSE
 from workbench.linear_model import lateral, longitudinal
 from workbench.nondimensional import converted_condition
 from workbench.results import condition_results
 from workbench.sweep import Vary, make_grid, points, sweep_condition
-from workbench.sweep_eval import STATUS_CODES, WORSE
 from workbench.sweep_models import lateral as stacked_lateral
 from workbench.sweep_models import longitudinal as stacked_longitudinal
 from workbench.sweep_run import SweepJob, run_sweep, swept_records

@@ -18,7 +18,7 @@ from .aircraft import Aircraft, FlightCondition
 from .analysis import close_loops, identify_augmented
 from .catalogue import Catalogue, Record
 from .engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
-from .evaluate import applicable_records
+from .evaluate import PointContext, RecordArrays, applicable_records, evaluate_record_arrays
 from .linear_model import lateral as lateral_of
 from .linear_model import longitudinal as longitudinal_of
 from .metric_values import MetricArray
@@ -28,7 +28,6 @@ from .performance import RHO0
 from .pool import worker_pool
 from .roll import SWEPT_ROLL, roll_metrics, speed_range_tables
 from .sweep import Grid, Points, points
-from .sweep_eval import PointContext, RecordArrays, evaluate_record_arrays
 from .sweep_metrics import SWEPT_MODAL, modal_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
 
@@ -108,6 +107,7 @@ def _context(job: SweepJob, P: Points, metrics: dict[str, MetricArray], modes: d
         n_L=fc.limits.n_limit if fc.limits is not None else None,
         part23_category=ac.part23_category,
         propulsion=("propeller" if any(e.propeller for e in engines) else "jet") if engines else None,
+        not_computed="not computed by the sweep",
     )
 
 
