@@ -330,8 +330,8 @@ def test_747_level1_gain_bound_against_a_brute_force_sweep():
     """The bisected bound against a plain scan graded finding by finding (the catalogue's
     Table VI formula depends on |phi/beta| and wn, so each gain is graded in full)."""
     from workbench.evaluate import evaluate_record, record_metrics
+    from workbench.grading_context import condition_context as context
     from workbench.metrics import compute_metrics
-    from workbench.results import context
 
     ac = _747_with(YD)
     fc = ac.condition("FC2")

@@ -28,9 +28,10 @@ from workbench.analysis import analyse_condition
 from workbench.atmosphere import isa
 from workbench.catalogue import load_catalogue
 from workbench.evaluate import evaluate_record
+from workbench.grading_context import condition_context as context
 from workbench.metrics import DECLARED, compute_metrics
 from workbench.report import _env, engine_out_view
-from workbench.results import condition_results, context
+from workbench.results import condition_results
 
 KT = 1.6878099  # ft/s per kt
 RHO0 = isa(0.0).rho

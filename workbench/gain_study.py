@@ -24,6 +24,7 @@ from .analysis import analyse_condition
 from .catalogue import Catalogue, Record
 from .errors import InputError
 from .evaluate import evaluate_record, record_metrics
+from .grading_context import condition_context
 from .metrics import compute_metrics
 from .sas import MAX_GAIN, Loop, broken_loop, loop_margins
 
@@ -72,7 +73,6 @@ class _Grader:
     open_divergent: int = 0
 
     def finding(self, gain: float) -> dict[str, Any]:
-        from .results import context  # results imports this module's users; keep the import local
 
         try:
             ca = analyse_condition(self.ac, self.fc, {self.loop.name: gain})
@@ -81,7 +81,7 @@ class _Grader:
                     "margin": None, "reason": exc.message}
         metrics = compute_metrics(ca, {}, record_metrics(self.rec))
         document = self.catalogue.document_of(self.rec).document
-        return evaluate_record(self.rec, self.grading, context(ca, metrics), document)
+        return evaluate_record(self.rec, self.grading, condition_context(ca, metrics), document)
 
     def level(self, gain: float) -> int:
         if self.bl is not None and _divergent(self.bl, gain) > self.open_divergent:

@@ -24,11 +24,12 @@ from .aircraft import Aircraft, FlightCondition
 from .analysis import AXES, ConditionAnalysis, analyse
 from .blocks import NonlinearRoll
 from .catalogue import Catalogue, load_catalogue
-from .evaluate import Context, evaluate_condition
+from .evaluate import evaluate_condition
 from .files import write_atomic
+from .grading_context import condition_context
 from .metrics import Metric, compute_metrics
 from .performance import equivalent_airspeed
-from .roll import RollResponse, nonlinear_cross_check, speed_range
+from .roll import RollResponse, nonlinear_cross_check
 
 __all__ = [
     "results_document",
@@ -90,30 +91,6 @@ def _flight_condition(fc: FlightCondition) -> dict[str, Any]:
     }
 
 
-def context(ca: ConditionAnalysis, metrics: dict[str, Metric]) -> Context:
-    """What the catalogue's applicability and formulas may use, for one condition."""
-    ac, fc = ca.aircraft, ca.condition
-    engines = fc.engines or ()
-    return Context(
-        controller=fc.controls.controller if fc.controls is not None else None,
-        engines=len(engines) if engines else None,
-        propulsion=("propeller" if any(e.propeller for e in engines) else "jet") if engines else None,
-        n_L=fc.limits.n_limit if fc.limits is not None else None,
-        speed_range=speed_range(ac.klass, equivalent_airspeed(ca), fc.speeds),
-        part23_category=ac.part23_category,
-        aircraft_class=ac.klass,
-        category=fc.category,
-        phase=fc.phase,
-        metrics=metrics,
-        altitude=fc.altitude,
-        weight=fc.weight,
-        required_level=fc.required_level,
-        modes=frozenset(name for ms in ca.modes.values() for name in ms.modes),
-        axes=frozenset(ca.models),
-        estimated_inputs=fc.estimated,
-    )
-
-
 def _derivative_form(fc: FlightCondition) -> str:
     if fc.state_space is not None:
         return f"state_space/{fc.state_space.axes}"
@@ -127,7 +104,7 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
     cache: dict = {}
     metrics = compute_metrics(ca, cache)
     findings = []
-    ctx = context(ca, metrics)
+    ctx = condition_context(ca, metrics)
     if catalogue is not None:
         findings = evaluate_condition(catalogue, ca.aircraft.basis, ctx)
     modes, notes = _modes(ca.modes)
@@ -187,7 +164,7 @@ def _augmented(ca: ConditionAnalysis, findings: list[dict[str, Any]], catalogue:
     bare_findings: list[dict[str, Any]] = []
     if catalogue is not None:
         bm = compute_metrics(bare, {})
-        graded = evaluate_condition(catalogue, ca.aircraft.basis, context(bare, bm))
+        graded = evaluate_condition(catalogue, ca.aircraft.basis, condition_context(bare, bm))
         bare_findings = [{k: f.get(k) for k in _BARE_KEYS} for f in graded]
     return {
         "bare_modes": bare_modes,

@@ -18,7 +18,8 @@ from .aircraft import Aircraft, FlightCondition
 from .analysis import close_loops, identify_augmented
 from .catalogue import Catalogue, Record
 from .engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
-from .evaluate import PointContext, RecordArrays, applicable_records, evaluate_record_arrays
+from .evaluate import RecordArrays, applicable_records, evaluate_record_arrays
+from .grading_context import points_context
 from .linear_model import lateral as lateral_of
 from .linear_model import longitudinal as longitudinal_of
 from .metric_values import MetricArray
@@ -26,7 +27,7 @@ from .metrics import DECLARED, PENDING, STEADY, acting_loops, steady_not_compute
 from .modes import ModeArrays, identify_stack
 from .performance import RHO0
 from .pool import worker_pool
-from .roll import SWEPT_ROLL, roll_metrics, speed_range_tables
+from .roll import SWEPT_ROLL, roll_metrics
 from .sweep import Grid, Points, points
 from .sweep_metrics import SWEPT_MODAL, modal_metrics
 from .sweep_models import StackedModel, lateral, longitudinal
@@ -76,41 +77,6 @@ def swept_records(catalogue: Catalogue, basis: tuple[str, ...]) -> tuple[list, l
     return swept, skipped
 
 
-def _speed_ranges(klass: str, fc: FlightCondition, eas: np.ndarray) -> np.ndarray:
-    out = np.full(eas.size, "", dtype="<U2")
-    tables = speed_range_tables(klass, fc.speeds)
-    if tables is None:
-        return out
-    for table in reversed(tables):  # Level 1 definitions last: they win where both apply
-        for name, lo, hi, closed in reversed(table):  # the first row that matches wins
-            out[((lo <= eas) & (eas < hi)) | (closed & (eas == hi))] = name
-    return out
-
-
-def _context(job: SweepJob, P: Points, metrics: dict[str, MetricArray], modes: dict, axes: frozenset[str]):
-    ac, fc = job.aircraft, job.condition
-    engines = fc.engines or ()
-    present = {name: b.present(name) for b in modes.values() for name in b.sigma}
-    return PointContext(
-        aircraft_class=ac.klass,
-        category=fc.category,
-        phase=fc.phase,
-        metrics=metrics,
-        altitude=P.altitude,
-        weight=P.weight,
-        speed_range=_speed_ranges(ac.klass, fc, P.V * np.sqrt(P.rho / RHO0)),
-        modes=present,
-        axes=axes,
-        required_level=fc.required_level,
-        controller=fc.controls.controller if fc.controls is not None else None,
-        engines=len(engines) if engines else None,
-        n_L=fc.limits.n_limit if fc.limits is not None else None,
-        part23_category=ac.part23_category,
-        propulsion=("propeller" if any(e.propeller for e in engines) else "jet") if engines else None,
-        not_computed="not computed by the sweep",
-    )
-
-
 def _flight(P: Points) -> dict[str, np.ndarray]:
     return {
         "speed": P.V,
@@ -157,7 +123,7 @@ def evaluate_block(job: SweepJob, index: np.ndarray) -> SweepResult:
             metrics[name] = MetricArray(np.full(P.size, np.nan), DECLARED[name], "no model of this axis")
     for name, (unit, needs) in PENDING.items():
         metrics[name] = MetricArray(np.full(P.size, np.nan), unit, f"needs {needs}")
-    ctx = _context(job, P, metrics, modes, axes)
+    ctx = points_context(job.aircraft, job.condition, P, metrics, modes, axes)
     findings = {rec.id: evaluate_record_arrays(rec, grading, ctx) for rec, _doc, grading in job.records}
     return SweepResult(_flight(P), metrics, findings)
 
