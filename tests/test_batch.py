@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from workbench.linear_model import StackedModel
 from workbench.modes import identify, identify_stack
-from workbench.sweep_models import StackedModel
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from common import perturbed_models  # noqa: E402

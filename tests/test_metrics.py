@@ -155,8 +155,7 @@ def _lon_stack(ks, F=((0.02, -1.0), (0.04, 0.0))):
     [[-1, 1], [-4k, -2]] (s^2 + 3 s + 2 + 4k, not driven by u or theta); the (u, theta) block F
     carries the phugoid, driven by alpha and q. The elevator acts on q only (-2): at constant
     speed q = alpha in the steady state, so n/alpha = V/g = 2 with V = 2 g."""
-    from workbench.linear_model import LinearModel
-    from workbench.sweep_models import StackedModel
+    from workbench.linear_model import LinearModel, StackedModel
     from workbench.units import G0
 
     models = []
@@ -209,8 +208,7 @@ def _lat_stack(spirals):
     (s^2 + 0.3 s + 2.02); roll: p_dot = -4 beta - 2 p + 0.5 r + 5 da (root -2); spiral: phi_dot
     = p + s phi (root s). The rudder (0.3) acts on r. phi/da's numerator, worked out from the
     triangular structure: 5 s^2 + 1.65 s + 11.315."""
-    from workbench.linear_model import LinearModel
-    from workbench.sweep_models import StackedModel
+    from workbench.linear_model import LinearModel, StackedModel
 
     models = []
     for s in spirals:

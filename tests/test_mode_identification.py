@@ -253,8 +253,8 @@ def test_exact_tie_at_the_admissibility_threshold_is_the_same_everywhere():
 
 def test_vectorised_path_rounds_scores_like_the_search():
     """The vectorised path decides admissibility on the same rounded scores as the search."""
+    from workbench.linear_model import StackedModel
     from workbench.modes import identify_stack
-    from workbench.sweep_models import StackedModel
 
     for share in (0.51, 0.6, 0.8):
         model = _two_pairs_mixed("longitudinal", share)

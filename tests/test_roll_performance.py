@@ -238,8 +238,8 @@ def test_ramp_and_lag_equal_scipy_lsim(aileron):
 def test_a_stack_is_its_points():
     """check's stack of one and a sweep's stack of several give each point the same run: a
     rate-limited aileron with a different deflection per point, three different models."""
+    from workbench.linear_model import StackedModel
     from workbench.roll import roll_run
-    from workbench.sweep_models import StackedModel
 
     nt = analyse_condition(load_aircraft(DB / "nt-33a.yaml"), load_aircraft(DB / "nt-33a.yaml").condition("FC1"))
     models = [LAT, LAT747, nt.models["lateral"]]

@@ -41,12 +41,11 @@ from .aircraft import FlightCondition
 from .atmosphere import isa
 from .blocks import Engine, Surface
 from .blocks import EngineOut as EngineOutData
-from .linear_model import LinearModel
+from .flight_points import Points
+from .linear_model import LinearModel, StackedModel
 from .manoeuvre import KT
 from .metric_values import MetricArray
 from .roll import RollRun, roll_run
-from .sweep import Points
-from .sweep_models import StackedModel
 
 __all__ = [
     "Trim", "trim", "EngineOutPoints", "EngineOut", "solve", "engine_moment", "failure_moment",

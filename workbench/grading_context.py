@@ -14,6 +14,7 @@ import numpy as np
 from .aircraft import Aircraft, FlightCondition
 from .analysis import ConditionAnalysis
 from .evaluate import Context, PointContext
+from .flight_points import Points
 from .metric_values import MetricArray
 from .metrics import Metric
 from .performance import RHO0, equivalent_airspeed
@@ -66,9 +67,9 @@ def speed_ranges(klass: str, fc: FlightCondition, eas: np.ndarray) -> np.ndarray
 
 
 def points_context(
-    ac: Aircraft, fc: FlightCondition, P: Any, metrics: dict[str, MetricArray], modes: dict, axes: frozenset[str]
+    ac: Aircraft, fc: FlightCondition, P: Points, metrics: dict[str, MetricArray], modes: dict, axes: frozenset[str]
 ) -> PointContext:
-    """The same for the points ``P`` of a sweep (``workbench.sweep.Points``) of ``fc``."""
+    """The same for the points ``P`` of ``fc`` (a sweep's block of grid points)."""
     present = {name: b.present(name) for b in modes.values() for name in b.sigma}
     return PointContext(
         **_condition_fields(ac, fc),

@@ -38,10 +38,10 @@ import numpy as np
 
 from .aircraft import FlightCondition
 from .analysis import ConditionAnalysis
+from .linear_model import StackedModel
 from .metric_values import _InfiniteError, _LowerBoundError, _MissingError
 from .modes import _FORM_NAME, ModeArrays
 from .performance import PERFORMANCE
-from .sweep_models import StackedModel
 from .transfer import _REL
 from .units import G0
 

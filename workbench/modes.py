@@ -49,8 +49,7 @@ from typing import Any
 
 import numpy as np
 
-from .linear_model import LinearModel
-from .sweep_models import StackedModel
+from .linear_model import LinearModel, StackedModel
 
 __all__ = [
     "Mode",

@@ -19,10 +19,10 @@ from .analysis import ConditionAnalysis
 from .atmosphere import isa
 from .blocks import Engine, Surface
 from .engine_out import EngineOut, EngineOutPoints, Trim, model_at_speed, pedal_force, roll_from_trim, solve
+from .linear_model import StackedModel
 from .manoeuvre import KT, per_g, speed_stability_gradient, static_margins, stick_force
 from .metric_values import _InfiniteError, _LowerBoundError, _MissingError
 from .roll import RollResponse, roll_response
-from .sweep_models import StackedModel
 
 __all__ = ["PERFORMANCE", "equivalent_airspeed", "RHO0", "APPROACH_PHASES"]
 

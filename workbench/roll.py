@@ -45,9 +45,8 @@ import numpy as np
 
 from .aircraft import FlightCondition
 from .blocks import Surface
-from .linear_model import LinearModel
+from .linear_model import LinearModel, StackedModel
 from .metric_values import MetricArray
-from .sweep_models import StackedModel
 
 __all__ = [
     "RollResponse", "roll_response", "roll_run", "RollRun", "time_to_bank", "first_crossing",

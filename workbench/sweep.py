@@ -58,13 +58,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from .aircraft import Aircraft, FlightCondition
 from .atmosphere import isa
 from .errors import InputError, WorkbenchError
+from .flight_points import Points
 from .units import UnitParseError, to_internal
 
 __all__ = ["Vary", "SweepError", "parse_vary", "Grid", "make_grid", "Points", "points", "VARY_UNITS", "sweep_condition"]
@@ -215,32 +216,6 @@ def sweep_condition(
 
         fc = converted_condition(ac, fc)
     return fc
-
-
-@dataclass(frozen=True)
-class Points:
-    """Flight conditions of a block of grid points, every array of shape [N], internal units."""
-
-    index: np.ndarray  # flat grid indices
-    V: np.ndarray
-    altitude: np.ndarray
-    weight: np.ndarray
-    cg: np.ndarray  # shift from the reference, fraction of cbar (aft positive)
-    rho: np.ndarray
-    mach: np.ndarray
-    qbar: np.ndarray
-    mass: np.ndarray
-    alpha0: np.ndarray
-    gamma0: float
-    CL: np.ndarray  # trim lift coefficient
-    condition: FlightCondition  # the condition the points are anchored to, as the sweep holds it
-    given: FlightCondition  # that condition as the file gives it (aero, dimensional or state space)
-    aero: dict[str, np.ndarray] = field(default_factory=dict)
-    inertia: dict[str, np.ndarray] = field(default_factory=dict)  # stability axes: Ixx, Iyy, Izz, Ixz
-
-    @property
-    def size(self) -> int:
-        return int(self.index.size)
 
 
 def _isa(alt: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
