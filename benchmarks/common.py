@@ -6,9 +6,9 @@ import dataclasses
 
 import numpy as np
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.database import embedded_ids, embedded_path
+from workbench.aircraft.database import embedded_ids, embedded_path
+from workbench.aircraft.loader import load_aircraft
+from workbench.modes.analysis import analyse_condition
 
 
 def perturbed_models(n: int, seed: int = 0):

@@ -3,7 +3,7 @@
 Both run in this process on the same models, so the ratio is meaningful on a noisy
 machine. The loop is what one writes by hand: ``control.ss`` and ``control.damp`` per
 condition, short period taken as the faster pair. The batched path is
-:func:`workbench.modes.identify_stack` (stacked eigenproblems, participation-factor
+:func:`workbench.modes.identification.identify_stack` (stacked eigenproblems, participation-factor
 identification). Run: ``.venv/bin/python benchmarks/modes.py [N]``.
 """
 
@@ -19,8 +19,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import perturbed_models  # noqa: E402
 
-from workbench.modes import identify_stack  # noqa: E402
-from workbench.sweep_models import StackedModel  # noqa: E402
+from workbench.modes.identification import identify_stack  # noqa: E402
+from workbench.sweep.models import StackedModel  # noqa: E402
 
 
 def loop(models_lon, models_lat) -> np.ndarray:

@@ -22,12 +22,12 @@ import warnings
 import control
 import numpy as np
 
-from workbench.catalogue import load_catalogue
-from workbench.database import resolve_aircraft
-from workbench.roll import DT, T_MAX
-from workbench.sweep import make_grid, parse_vary, points, sweep_condition
-from workbench.sweep_models import lateral, longitudinal
-from workbench.sweep_run import SweepJob, run_sweep, swept_records
+from workbench.aircraft.database import resolve_aircraft
+from workbench.catalogue.records import load_catalogue
+from workbench.metrics.roll import DT, T_MAX
+from workbench.sweep.grid import make_grid, parse_vary, points, sweep_condition
+from workbench.sweep.models import lateral, longitudinal
+from workbench.sweep.run import SweepJob, run_sweep, swept_records
 
 
 def _job(n_speed: int, n_alt: int, n_weight: int) -> SweepJob:

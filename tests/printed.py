@@ -25,7 +25,7 @@ from typing import Any
 
 import yaml
 
-from workbench.aircraft import Aircraft, parse_aircraft
+from workbench.aircraft.loader import Aircraft, parse_aircraft
 
 _NUM = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)(.*)$")
 

@@ -17,8 +17,8 @@ import pytest
 from conftest import DB, ROOT
 from junitparser import Failure, JUnitXml, Skipped
 
-from workbench.aircraft import load_aircraft
-from workbench.audit import (
+from workbench.aircraft.loader import load_aircraft
+from workbench.audit.regression import (
     CLASSES,
     Baseline,
     audit_document,
@@ -30,7 +30,7 @@ from workbench.audit import (
 )
 from workbench.cli import main
 from workbench.errors import InputError
-from workbench.results import results_document
+from workbench.results.document import results_document
 
 DUTCH_ROLL = "MIL-F-8785C 3.3.1.1"
 SP_DAMPING = "MIL-F-8785C 3.2.2.1.2"

@@ -17,12 +17,12 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import load_aircraft, parse_aircraft
-from workbench.analysis import analyse_condition
+from workbench.aircraft.loader import load_aircraft, parse_aircraft
 from workbench.cli import main
+from workbench.dynamics.linear_model import LON_STATES, LinearModel, ThrustInput
+from workbench.dynamics.sas import Loop, broken_loop, close, loop_margins
 from workbench.errors import InputError
-from workbench.linear_model import LON_STATES, LinearModel, ThrustInput
-from workbench.sas import Loop, broken_loop, close, loop_margins
+from workbench.modes.analysis import analyse_condition
 from workbench.units import G0
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -301,7 +301,7 @@ def test_numerator_criteria_are_not_evaluated_with_loops_closed(tmp_path):
     With loops on the axis the criterion is not evaluated, with the reason; bare it is graded."""
     import json
 
-    from workbench.transfer import transfer_function
+    from workbench.dynamics.transfer import transfer_function
 
     ac = load_aircraft(FILE)
     ca = analyse_condition(ac, ac.condition("approach"))

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from workbench.linear_model import StackedModel
-from workbench.modes import identify, identify_stack
+from workbench.dynamics.linear_model import StackedModel
+from workbench.modes.identification import identify, identify_stack
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 from common import perturbed_models  # noqa: E402
@@ -82,9 +82,9 @@ def test_vectorised_path_equals_the_search(axis, models):
 
 def test_stack_with_loop_and_foreign_states_is_searched_per_system():
     """A stack of augmented or coupled models (more than the canonical states) goes to the search."""
-    from workbench.aircraft import load_aircraft
-    from workbench.analysis import analyse_condition
-    from workbench.database import embedded_path
+    from workbench.aircraft.database import embedded_path
+    from workbench.aircraft.loader import load_aircraft
+    from workbench.modes.analysis import analyse_condition
 
     ac = load_aircraft(embedded_path("boeing-747-yaw-damper"))
     ca = analyse_condition(ac, ac.conditions[0])

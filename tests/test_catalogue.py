@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from workbench.catalogue import CatalogueError, load_catalogue, load_document
+from workbench.catalogue.records import CatalogueError, load_catalogue, load_document
 from workbench.cli import main
 
 GOOD = {

@@ -36,10 +36,10 @@ from _pytest.mark import ParameterSet
 from test_catalogue_mil8785c import ROWS as MIL_ROWS
 from test_catalogue_mil8785c import M
 
-from workbench.aircraft import PHASES
-from workbench.catalogue import load_catalogue
-from workbench.evaluate import Context, evaluate_record
-from workbench.metrics import DECLARED, Metric
+from workbench.aircraft.loader import PHASES
+from workbench.catalogue.grading import Context, evaluate_record
+from workbench.catalogue.records import load_catalogue
+from workbench.metrics.registry import DECLARED, Metric
 
 S = "MIL-STD-1797A "
 FAR = "14 CFR "

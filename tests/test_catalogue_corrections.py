@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import pytest
 
-from workbench.catalogue import load_catalogue
-from workbench.evaluate import Context, evaluate_condition, evaluate_record
-from workbench.metrics import DECLARED, Metric
+from workbench.catalogue.grading import Context, evaluate_condition, evaluate_record
+from workbench.catalogue.records import load_catalogue
+from workbench.metrics.registry import DECLARED, Metric
 
 EPS = 1e-6
 

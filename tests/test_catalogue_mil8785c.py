@@ -26,10 +26,10 @@ import math
 import pytest
 from _pytest.mark import ParameterSet
 
-from workbench.aircraft import PHASES
-from workbench.catalogue import load_catalogue
-from workbench.evaluate import Context, evaluate_record
-from workbench.metrics import DECLARED, Metric
+from workbench.aircraft.loader import PHASES
+from workbench.catalogue.grading import Context, evaluate_record
+from workbench.catalogue.records import load_catalogue
+from workbench.metrics.registry import DECLARED, Metric
 
 M = "MIL-F-8785C "
 EPS = 1e-6

@@ -13,10 +13,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from workbench.catalogue import CatalogueError, load_catalogue, load_document
+from workbench.catalogue.grading import Context, evaluate_record
+from workbench.catalogue.records import CatalogueError, load_catalogue, load_document
 from workbench.cli import main
-from workbench.evaluate import Context, evaluate_record
-from workbench.metrics import Metric
+from workbench.metrics.registry import Metric
 
 SHIPPED = Path(__file__).resolve().parents[1] / "requirements"
 
@@ -277,7 +277,7 @@ def _ctx(**metrics: float) -> Context:
 def test_a_finding_with_no_condition_checked_never_passes():
     """The grader's own guard (behind the load-time refusal): a case whose limit lists are
     empty, built past validation, is not evaluated, never a pass."""
-    from workbench.catalogue import Case, Record
+    from workbench.catalogue.records import Case, Record
 
     rec = Record.model_validate(
         {"id": "X 1", "title": "x", "metrics": ["short_period.zeta"], "source": {"document": "X"}, "verified": False,

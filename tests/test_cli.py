@@ -12,9 +12,9 @@ from pathlib import Path
 import pytest
 from conftest import DB, ROOT
 
-from workbench.atmosphere import isa
+from workbench.aircraft.atmosphere import isa
+from workbench.aircraft.database import embedded_ids
 from workbench.cli import main
-from workbench.database import embedded_ids
 
 
 def test_list(capsys):

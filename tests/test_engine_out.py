@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import parse_aircraft
-from workbench.analysis import analyse_condition
-from workbench.atmosphere import isa
-from workbench.metrics import compute_metrics
+from workbench.aircraft.atmosphere import isa
+from workbench.aircraft.loader import parse_aircraft
+from workbench.metrics.registry import compute_metrics
+from workbench.modes.analysis import analyse_condition
 
 KT = 1.6878099
 TEXT = (DB / "cessna-310.yaml").read_text()
@@ -109,7 +109,7 @@ def test_propeller_vmc_is_plausible_against_the_owners_manual():
 
 
 def test_engine_out_needs_engines_and_says_so():
-    from workbench.aircraft import load_aircraft
+    from workbench.aircraft.loader import load_aircraft
 
     ac = load_aircraft(DB / "navion.yaml")
     met = compute_metrics(analyse_condition(ac, ac.condition("nominal")))
@@ -117,7 +117,7 @@ def test_engine_out_needs_engines_and_says_so():
 
 
 def test_critical_engine_is_the_outboard_one():
-    from workbench.aircraft import load_aircraft
+    from workbench.aircraft.loader import load_aircraft
 
     ac = load_aircraft(DB / "boeing-747-100.yaml")
     ca = analyse_condition(ac, ac.condition("FC1"))
@@ -134,9 +134,9 @@ def test_sweep_points_trim_with_the_dead_engines_drag_by_hand():
     the trim is linear in the moment, wings level)."""
     from types import SimpleNamespace
 
-    from workbench.engine_out import engine_out_metrics
-    from workbench.sweep import make_grid, parse_vary, points, sweep_condition
-    from workbench.sweep_models import lateral
+    from workbench.metrics.engine_out import engine_out_metrics
+    from workbench.sweep.grid import make_grid, parse_vary, points, sweep_condition
+    from workbench.sweep.models import lateral
 
     k = 0.3
     text = TEXT.replace("engine_out: {drag_yaw_factor: 0.0}", f"engine_out: {{drag_yaw_factor: {k}}}")

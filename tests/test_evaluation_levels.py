@@ -12,10 +12,10 @@ from functools import cache
 
 import pytest
 
-from workbench.aircraft import load_aircraft
-from workbench.catalogue import load_catalogue
-from workbench.database import embedded_path
-from workbench.results import results_document
+from workbench.aircraft.database import embedded_path
+from workbench.aircraft.loader import load_aircraft
+from workbench.catalogue.records import load_catalogue
+from workbench.results.document import results_document
 
 
 @cache
@@ -106,7 +106,7 @@ def test_every_embedded_aircraft_has_modal_findings_with_reasons():
         "MIL-F-8785C 3.3.1.2",
         "MIL-F-8785C 3.3.1.3",
     }
-    from workbench.database import embedded_ids
+    from workbench.aircraft.database import embedded_ids
 
     for aid in embedded_ids():
         for c in _doc(aid)["conditions"]:

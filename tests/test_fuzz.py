@@ -29,9 +29,9 @@ import pytest
 import yaml
 from conftest import DB, ROOT
 
-from workbench.aircraft import MAX_DEPTH, MAX_EXPANDED_NODES, load_aircraft, parse_aircraft
+from workbench.aircraft.loader import MAX_DEPTH, MAX_EXPANDED_NODES, load_aircraft, parse_aircraft
 from workbench.errors import MAX_MESSAGE, InputError
-from workbench.results import dumps, results_document
+from workbench.results.document import dumps, results_document
 
 
 def _reduced(path: Path) -> str:

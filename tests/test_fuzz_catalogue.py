@@ -19,10 +19,10 @@ from typing import Any
 
 import yaml
 
-from workbench.aircraft import CLASSES
-from workbench.catalogue import CatalogueError, load_document
-from workbench.evaluate import STATUSES, Context, evaluate_record
-from workbench.metrics import DECLARED, Metric
+from workbench.aircraft.loader import CLASSES
+from workbench.catalogue.grading import STATUSES, Context, evaluate_record
+from workbench.catalogue.records import CatalogueError, load_document
+from workbench.metrics.registry import DECLARED, Metric
 
 SHIPPED = Path(__file__).resolve().parents[1] / "requirements"
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)

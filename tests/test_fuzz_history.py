@@ -18,8 +18,8 @@ from pathlib import Path
 
 import pytest
 
+from workbench.audit.history import list_runs, record_run, select
 from workbench.errors import WorkbenchError
-from workbench.history import list_runs, record_run, select
 
 AIRCRAFT = ("nt-33a", "navion", "f-4c")
 

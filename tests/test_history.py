@@ -15,11 +15,11 @@ from pathlib import Path
 import pytest
 from conftest import DB, ROOT, SUBPROCESS_LIMIT
 
-from workbench.aircraft import load_aircraft
+from workbench.aircraft.loader import load_aircraft
+from workbench.audit.history import APPLICATION_ID, FORMAT_VERSION, list_runs, record_run, select
 from workbench.cli import main
 from workbench.errors import WorkbenchError
-from workbench.history import APPLICATION_ID, FORMAT_VERSION, list_runs, record_run, select
-from workbench.results import dumps, results_document
+from workbench.results.document import dumps, results_document
 
 DUTCH_ROLL = "MIL-F-8785C 3.3.1.1"
 
@@ -191,7 +191,7 @@ def test_two_writers_create_a_new_history_at_once(tmp_path, doc):
     src = tmp_path / "doc.json"
     src.write_text(json.dumps(doc))
     code = (
-        "import json, sys; from pathlib import Path; from workbench.history import record_run; "
+        "import json, sys; from pathlib import Path; from workbench.audit.history import record_run; "
         "print(record_run(Path(sys.argv[1]), [json.loads(Path(sys.argv[2]).read_text())], 'test'))"
     )
     procs = [

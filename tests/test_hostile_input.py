@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 from conftest import DB
 
-from workbench.aircraft import MAX_FILE_BYTES, load_aircraft, parse_aircraft
+from workbench.aircraft.loader import MAX_FILE_BYTES, load_aircraft, parse_aircraft
 from workbench.cli import main
 from workbench.errors import MAX_MESSAGE, InputError
 

@@ -2,7 +2,7 @@
 
 Three shipped models: a single-engine light airplane (c172p), a twin (DHC6) and a jet
 transport (737). The reference in every comparison is JSBSim itself, driven here
-directly through its Python API (not through :mod:`workbench.jsbsim_import`): its own
+directly through its Python API (not through :mod:`workbench.importers.jsbsim`): its own
 trim and its own ``FGLinearization`` system matrix.
 """
 
@@ -17,11 +17,11 @@ import numpy as np
 import pytest
 import yaml
 
-from workbench import engine_out
-from workbench.aircraft import parse_aircraft
-from workbench.analysis import analyse
-from workbench.jsbsim_import import Point, aircraft_yaml, engine_out_trim, import_conditions
-from workbench.results import results_document
+from workbench.aircraft.loader import parse_aircraft
+from workbench.importers.jsbsim import Point, aircraft_yaml, engine_out_trim, import_conditions
+from workbench.metrics import engine_out
+from workbench.modes.analysis import analyse
+from workbench.results.document import results_document
 
 jsbsim = pytest.importorskip("jsbsim", reason="the test extras install jsbsim")
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 from conftest import DB
 
-from workbench.aircraft import load_aircraft
+from workbench.aircraft.loader import load_aircraft
 from workbench.cli import main
 from workbench.errors import InputError
 

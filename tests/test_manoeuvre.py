@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import parse_aircraft
-from workbench.analysis import analyse_condition
-from workbench.metrics import compute_metrics
+from workbench.aircraft.loader import parse_aircraft
+from workbench.metrics.registry import compute_metrics
+from workbench.modes.analysis import analyse_condition
 
 G = 9.80665 / 0.3048
 BASE = (DB / "nt-33a.yaml").read_text()
@@ -97,8 +97,8 @@ def test_stick_free_neutral_point():
 def test_table_v_on_a_centre_stick_airplane(tmp_path):
     """MIL-F-8785C Table V with the computed n/alpha and n_L: the finding is evaluated."""
     ac, fc, met = _setup(FEEL)
-    from workbench.catalogue import load_catalogue
-    from workbench.results import results_document
+    from workbench.catalogue.records import load_catalogue
+    from workbench.results.document import results_document
 
     doc = results_document(ac, catalogue=load_catalogue())
     c = next(c for c in doc["conditions"] if c["id"] == "FC1-ND")

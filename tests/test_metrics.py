@@ -10,9 +10,9 @@ import pytest
 from conftest import DB
 from scipy.linalg import null_space
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.metrics import compute_metrics
+from workbench.aircraft.loader import load_aircraft
+from workbench.metrics.registry import compute_metrics
+from workbench.modes.analysis import analyse_condition
 
 G = 9.80665 / 0.3048
 AC = load_aircraft(DB / "nt-33a.yaml")
@@ -90,7 +90,7 @@ def test_unavailable_metrics_name_the_reason():
 
 def test_wsp_ttheta2():
     ca, met = _metrics("FC1")
-    from workbench.transfer import transfer_function
+    from workbench.dynamics.transfer import transfer_function
 
     z = max(-r.real for r in transfer_function(ca.models["longitudinal"], "elevator", "theta").zeros)
     assert met["sp_numerator.wsp_ttheta2"].value == pytest.approx(ca.mode("short_period").wn / z, rel=1e-12)
@@ -129,8 +129,8 @@ def test_cap_of_an_overdamped_short_period_is_the_equivalent_pair():
 
 
 def test_split_short_period_findings_say_zeta_is_the_equivalent_pairs():
-    from workbench.catalogue import load_catalogue
-    from workbench.results import condition_results
+    from workbench.catalogue.records import load_catalogue
+    from workbench.results.document import condition_results
 
     res = condition_results(_c310_cruise(), load_catalogue())
     assert "equivalent pair" in res["metrics"]["short_period.zeta"]["note"]
@@ -155,7 +155,7 @@ def _lon_stack(ks, F=((0.02, -1.0), (0.04, 0.0))):
     [[-1, 1], [-4k, -2]] (s^2 + 3 s + 2 + 4k, not driven by u or theta); the (u, theta) block F
     carries the phugoid, driven by alpha and q. The elevator acts on q only (-2): at constant
     speed q = alpha in the steady state, so n/alpha = V/g = 2 with V = 2 g."""
-    from workbench.linear_model import LinearModel, StackedModel
+    from workbench.dynamics.linear_model import LinearModel, StackedModel
     from workbench.units import G0
 
     models = []
@@ -173,8 +173,8 @@ def _lon_stack(ks, F=((0.02, -1.0), (0.04, 0.0))):
 def test_cap_over_arrays_closed_form_including_an_overdamped_short_period():
     """CAP = omega_sp^2 / (n/alpha) = (2 + 4k) / 2; k = -0.05 splits the short period into two
     real roots whose product 1.8 is the equivalent omega^2 (CAP 0.9)."""
-    from workbench.metrics import cap_of, n_alpha_of
-    from workbench.modes import identify_stack
+    from workbench.metrics.registry import cap_of, n_alpha_of
+    from workbench.modes.identification import identify_stack
 
     ks = (1.0, 2.0, 3.0, -0.05)
     lon = _lon_stack(ks)
@@ -189,8 +189,8 @@ def test_phugoid_and_speed_divergence_times_to_double_closed_form():
     """Phugoid s^2 - 0.02 s + 0.04: sigma = 0.01, T2 = ln2/0.01, omega 0.2, zeta -0.05. A
     speed root +0.1 (F diagonal): the phugoid is two real roots of opposite sign (no omega_n)
     and the speed divergence doubles in ln2/0.1."""
-    from workbench.metrics import mode_time_to_double, mode_wn, speed_divergence_of
-    from workbench.modes import identify_stack
+    from workbench.metrics.registry import mode_time_to_double, mode_wn, speed_divergence_of
+    from workbench.modes.identification import identify_stack
 
     b = identify_stack(_lon_stack((1.0,)))
     assert mode_time_to_double(b, "phugoid").value[0] == pytest.approx(math.log(2) / 0.01, rel=1e-9)
@@ -208,7 +208,7 @@ def _lat_stack(spirals):
     (s^2 + 0.3 s + 2.02); roll: p_dot = -4 beta - 2 p + 0.5 r + 5 da (root -2); spiral: phi_dot
     = p + s phi (root s). The rudder (0.3) acts on r. phi/da's numerator, worked out from the
     triangular structure: 5 s^2 + 1.65 s + 11.315."""
-    from workbench.linear_model import LinearModel, StackedModel
+    from workbench.dynamics.linear_model import LinearModel, StackedModel
 
     models = []
     for s in spirals:
@@ -220,7 +220,7 @@ def _lat_stack(spirals):
 
 
 def test_lateral_array_metrics_closed_form():
-    from workbench.metrics import (
+    from workbench.metrics.registry import (
         cycles_to_tenth_of,
         mode_time_to_double,
         mode_zeta_wn,
@@ -228,7 +228,7 @@ def test_lateral_array_metrics_closed_form():
         roll_tau_of,
         wphi_wd_of,
     )
-    from workbench.modes import identify_stack
+    from workbench.modes.identification import identify_stack
 
     lat = _lat_stack((0.05, -0.01))
     b = identify_stack(lat)
@@ -261,8 +261,8 @@ def test_lateral_array_metrics_closed_form():
 def test_wsp_ttheta2_over_arrays_closed_form():
     """theta/de of the hand model: theta_dot = 0.04 u + 0.1 q with u driven by alpha and theta;
     checked against the zeros of the numerator sampled from C (sI - A)^-1 B det(sI - A)."""
-    from workbench.metrics import wsp_ttheta2_of
-    from workbench.modes import identify_stack
+    from workbench.metrics.registry import wsp_ttheta2_of
+    from workbench.modes.identification import identify_stack
 
     lon = _lon_stack((1.0, 2.0))
     b = identify_stack(lon)

@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.linear_model import LinearModel
-from workbench.modes import identify, participation
+from workbench.aircraft.loader import load_aircraft
+from workbench.dynamics.linear_model import LinearModel
+from workbench.modes.analysis import analyse_condition
+from workbench.modes.identification import identify, participation
 
 AC = load_aircraft(DB / "nt-33a.yaml")
 FC = AC.condition("FC1-ND")
@@ -205,7 +205,7 @@ def test_ambiguity_is_reported_for_a_clearly_ambiguous_case(axis):
     0.02 apart is well inside the margin (0.05) and the swapped one's modes score at least
     0.49, well above ADMISSIBLE - margin (0.45): ambiguous on every machine, no tie at any
     threshold."""
-    from workbench.modes import ADMISSIBLE, AMBIGUITY_MARGIN
+    from workbench.modes.identification import ADMISSIBLE, AMBIGUITY_MARGIN
 
     share = 0.51
     assert 2 * share - 1 < AMBIGUITY_MARGIN / 2 and 1 - share > ADMISSIBLE - AMBIGUITY_MARGIN / 2
@@ -253,8 +253,8 @@ def test_exact_tie_at_the_admissibility_threshold_is_the_same_everywhere():
 
 def test_vectorised_path_rounds_scores_like_the_search():
     """The vectorised path decides admissibility on the same rounded scores as the search."""
-    from workbench.linear_model import StackedModel
-    from workbench.modes import identify_stack
+    from workbench.dynamics.linear_model import StackedModel
+    from workbench.modes.identification import identify_stack
 
     for share in (0.51, 0.6, 0.8):
         model = _two_pairs_mixed("longitudinal", share)

@@ -22,14 +22,14 @@ import pytest
 from conftest import DB
 from test_catalogue_mil8785c import C, make_ctx
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.blocks import Engine, EngineOut
-from workbench.catalogue import load_catalogue
-from workbench.engine_out import engine_moment
-from workbench.evaluate import evaluate_record
-from workbench.metrics import cap, compute_metrics
-from workbench.transfer import transfer_function
+from workbench.aircraft.blocks import Engine, EngineOut
+from workbench.aircraft.loader import load_aircraft
+from workbench.catalogue.grading import evaluate_record
+from workbench.catalogue.records import load_catalogue
+from workbench.dynamics.transfer import transfer_function
+from workbench.metrics.engine_out import engine_moment
+from workbench.metrics.registry import cap, compute_metrics
+from workbench.modes.analysis import analyse_condition
 from workbench.units import G0
 
 M = "MIL-F-8785C "

@@ -1,4 +1,4 @@
-"""Dimensional -> non-dimensional conversion (``workbench.nondimensional``): for every
+"""Dimensional -> non-dimensional conversion (``workbench.dynamics.nondimensional``): for every
 dimensional condition of the embedded database the converted ``aero`` set gives the same
 linear models (A, B, the steady-manoeuvre derivatives, hence the modes) as the dimensional
 set; sets the aero form cannot represent are refused with the term named."""
@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import yaml
 
-from workbench.aircraft import load_aircraft, parse_aircraft
-from workbench.database import embedded_path
+from workbench.aircraft.database import embedded_path
+from workbench.aircraft.loader import load_aircraft, parse_aircraft
+from workbench.dynamics.linear_model import lateral, longitudinal
+from workbench.dynamics.nondimensional import converted_condition, to_nondimensional
 from workbench.errors import InputError
-from workbench.linear_model import lateral, longitudinal
-from workbench.nondimensional import converted_condition, to_nondimensional
 
 _DB = sorted(embedded_path("navion").parent.glob("*.yaml"))
 

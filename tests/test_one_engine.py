@@ -10,18 +10,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.atmosphere import isa
-from workbench.catalogue import load_catalogue
-from workbench.evaluate import STATUS_CODES, WORSE
-from workbench.linear_model import lateral, longitudinal
-from workbench.nondimensional import converted_condition
-from workbench.results import condition_results
-from workbench.sweep import Vary, make_grid, points, sweep_condition
-from workbench.sweep_models import lateral as stacked_lateral
-from workbench.sweep_models import longitudinal as stacked_longitudinal
-from workbench.sweep_run import SweepJob, run_sweep, swept_records
+from workbench.aircraft.atmosphere import isa
+from workbench.aircraft.loader import load_aircraft
+from workbench.catalogue.grading import STATUS_CODES, WORSE
+from workbench.catalogue.records import load_catalogue
+from workbench.dynamics.linear_model import lateral, longitudinal
+from workbench.dynamics.nondimensional import converted_condition
+from workbench.modes.analysis import analyse_condition
+from workbench.results.document import condition_results
+from workbench.sweep.grid import Vary, make_grid, points, sweep_condition
+from workbench.sweep.models import lateral as stacked_lateral
+from workbench.sweep.models import longitudinal as stacked_longitudinal
+from workbench.sweep.run import SweepJob, run_sweep, swept_records
 
 DB = Path(__file__).parent.parent / "aircraft_db"
 STATE_SPACE = Path(__file__).parent / "data" / "c172p-jsbsim.yaml"

@@ -19,10 +19,10 @@ import pytest
 from conftest import DB
 from printed import half_unit, propagated
 
-from workbench.aircraft import Aircraft, load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.modes import modes_from_polynomial
-from workbench.transfer import from_polynomials
+from workbench.aircraft.loader import Aircraft, load_aircraft
+from workbench.dynamics.transfer import from_polynomials
+from workbench.modes.analysis import analyse_condition
+from workbench.modes.identification import modes_from_polynomial
 
 
 def _measure(condition: str, mode: str, what: str):
@@ -94,7 +94,7 @@ def test_nt33a_inertias_must_be_rotated():
     rotated = analyse_condition(ac, fc).mode("dutch_roll").zeta
     import dataclasses
 
-    from workbench.aircraft import Inertia
+    from workbench.aircraft.loader import Inertia
 
     fake = dataclasses.replace(
         fc, inertia=Inertia("stability", *(getattr(fc.inertia, k) for k in ("Ixx", "Iyy", "Izz", "Ixz")))

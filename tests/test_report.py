@@ -16,13 +16,13 @@ import numpy as np
 import pytest
 from conftest import SUBPROCESS_LIMIT
 
-from workbench import charts
-from workbench.aircraft import load_aircraft
-from workbench.catalogue import load_catalogue
+from workbench.aircraft.loader import load_aircraft
+from workbench.catalogue.grading import matching_case
+from workbench.catalogue.records import load_catalogue
 from workbench.cli import main
-from workbench.evaluate import matching_case
-from workbench.report import _context, _level_text, build_view, condition_charts, render_html
-from workbench.results import results_document
+from workbench.report import charts
+from workbench.report.compliance import _context, _level_text, build_view, condition_charts, render_html
+from workbench.results.document import results_document
 
 ROOT = Path(__file__).resolve().parents[1]
 DB = ROOT / "aircraft_db"

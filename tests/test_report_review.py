@@ -13,12 +13,12 @@ from pathlib import Path
 import pytest
 from matplotlib.patches import Rectangle
 
-from workbench import charts
-from workbench.aircraft import load_aircraft
-from workbench.catalogue import load_catalogue
+from workbench.aircraft.loader import load_aircraft
+from workbench.catalogue.grading import matching_case
+from workbench.catalogue.records import load_catalogue
 from workbench.cli import main
-from workbench.evaluate import matching_case
-from workbench.report import (
+from workbench.report import charts
+from workbench.report.compliance import (
     _context,
     _limits_text,
     build_view,
@@ -27,9 +27,9 @@ from workbench.report import (
     render_html,
     summary_line,
 )
-from workbench.report_inputs import input_tables
-from workbench.results import results_document
-from workbench.typeset import num_text, quantity_text, unit_text
+from workbench.report.inputs import input_tables
+from workbench.report.typeset import num_text, quantity_text, unit_text
+from workbench.results.document import results_document
 
 ROOT = Path(__file__).resolve().parents[1]
 DB = ROOT / "aircraft_db"
@@ -153,7 +153,7 @@ def test_a_loop_with_a_gain_study_is_the_remedy(cat):
     lp = next(lp for lp in cond["sas"] if lp["study"])
     rid = lp["study"]["requirement"]
     f = next(f for f in cond["findings"] if f["requirement"] == rid)
-    from workbench.report import _remedy
+    from workbench.report.compliance import _remedy
 
     text = _remedy(doc, cond, {**f, "requirements": [rid]})
     lo, hi = lp["study"]["ranges"][str(f["required_level"])][0]

@@ -11,10 +11,10 @@ import math
 
 import pytest
 
-from workbench.aircraft import load_aircraft
-from workbench.audit import Baseline, audit_document, margin_of, validate_results
-from workbench.database import embedded_path
-from workbench.results import dumps, loads, results_document
+from workbench.aircraft.database import embedded_path
+from workbench.aircraft.loader import load_aircraft
+from workbench.audit.regression import Baseline, audit_document, margin_of, validate_results
+from workbench.results.document import dumps, loads, results_document
 
 
 @pytest.fixture(scope="module")

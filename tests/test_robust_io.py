@@ -16,11 +16,11 @@ from pathlib import Path
 import pytest
 from conftest import DB, ROOT
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
+from workbench.aircraft.loader import load_aircraft
 from workbench.cli import main
-from workbench.sas import MAX_GAIN, Loop
-from workbench.step import step_summary
+from workbench.dynamics.sas import MAX_GAIN, Loop
+from workbench.dynamics.step import step_summary
+from workbench.modes.analysis import analyse_condition
 
 YAW_DAMPER = DB / "boeing-747-yaw-damper.yaml"
 
@@ -134,7 +134,7 @@ def test_ctrl_c_during_report_all_leaves_complete_reports_or_none(tmp_path):
 def test_the_gain_study_bisection_stops_at_its_budget():
     """A locus whose Level changes at every scale (the worst case of a flickering locus) is bisected
     at most MAX_REFINEMENTS times, and the study then says its boundaries are not all bracketed."""
-    from workbench.gain_study import MAX_REFINEMENTS, _bracketed, _refine
+    from workbench.results.gain_study import MAX_REFINEMENTS, _bracketed, _refine
 
     class Flicker:
         calls = 0

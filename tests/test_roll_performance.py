@@ -12,10 +12,10 @@ from conftest import DB
 from scipy.linalg import expm
 from scipy.optimize import brentq
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.blocks import Speeds, Surface
-from workbench.roll import KT, roll_response, speed_range
+from workbench.aircraft.blocks import Speeds, Surface
+from workbench.aircraft.loader import load_aircraft
+from workbench.metrics.roll import KT, roll_response, speed_range
+from workbench.modes.analysis import analyse_condition
 
 NAVION = load_aircraft(DB / "navion.yaml")
 LAT = analyse_condition(NAVION, NAVION.condition("nominal")).models["lateral"]
@@ -179,7 +179,7 @@ def test_bank_never_reached_is_proven_from_the_steady_state():
 
 
 def test_metric_is_the_continued_time_and_infinity_only_when_proven():
-    from workbench.metrics import compute_metrics
+    from workbench.metrics.registry import compute_metrics
 
     fc = B747.condition("FC2")
     for amp, finite in ((20.0, True), (10.0, False)):
@@ -197,7 +197,7 @@ def test_metric_is_the_continued_time_and_infinity_only_when_proven():
 def test_divergent_spiral_with_no_growth_excited_gives_a_lower_bound():
     """A neutral integrator (phi' = p, p' = -p + u with u = 0): phi stays 0, no proof of
     convergence is possible (a zero eigenvalue) and the run ends at the horizon."""
-    from workbench.roll import beyond_run
+    from workbench.metrics.roll import beyond_run
 
     A = np.zeros((4, 4))
     A[1, 1], A[3, 1] = -1.0, 1.0
@@ -238,8 +238,8 @@ def test_ramp_and_lag_equal_scipy_lsim(aileron):
 def test_a_stack_is_its_points():
     """check's stack of one and a sweep's stack of several give each point the same run: a
     rate-limited aileron with a different deflection per point, three different models."""
-    from workbench.linear_model import StackedModel
-    from workbench.roll import roll_run
+    from workbench.dynamics.linear_model import StackedModel
+    from workbench.metrics.roll import roll_run
 
     nt = analyse_condition(load_aircraft(DB / "nt-33a.yaml"), load_aircraft(DB / "nt-33a.yaml").condition("FC1"))
     models = [LAT, LAT747, nt.models["lateral"]]

@@ -16,13 +16,10 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import load_aircraft, parse_aircraft
-from workbench.analysis import analyse_condition
-from workbench.catalogue import load_catalogue
+from workbench.aircraft.loader import load_aircraft, parse_aircraft
+from workbench.catalogue.records import load_catalogue
 from workbench.cli import main
-from workbench.errors import InputError
-from workbench.gain_study import gain_study
-from workbench.sas import (
+from workbench.dynamics.sas import (
     Loop,
     asymptotes,
     close,
@@ -35,6 +32,9 @@ from workbench.sas import (
     pade_tf,
     tf_margins,
 )
+from workbench.errors import InputError
+from workbench.modes.analysis import analyse_condition
+from workbench.results.gain_study import gain_study
 
 S = control.tf("s")
 
@@ -329,9 +329,9 @@ def test_747_yaw_damper_against_control_feedback(cid):
 def test_747_level1_gain_bound_against_a_brute_force_sweep():
     """The bisected bound against a plain scan graded finding by finding (the catalogue's
     Table VI formula depends on |phi/beta| and wn, so each gain is graded in full)."""
-    from workbench.evaluate import evaluate_record, record_metrics
-    from workbench.grading_context import condition_context as context
-    from workbench.metrics import compute_metrics
+    from workbench.catalogue.context import condition_context as context
+    from workbench.catalogue.grading import evaluate_record, record_metrics
+    from workbench.metrics.registry import compute_metrics
 
     ac = _747_with(YD)
     fc = ac.condition("FC2")
@@ -428,7 +428,7 @@ def test_gain_command_is_deterministic_and_fails_cleanly(tmp_path, capsys):
 
 def _roll_model():
     """VC-31's plant as a lateral model: p_dot = L_p p + L_da da, phi_dot = p (beta, r decoupled)."""
-    from workbench.linear_model import LAT_STATES, LinearModel
+    from workbench.dynamics.linear_model import LAT_STATES, LinearModel
 
     A = np.diag([-1.0, -10.0, -1.0, 0.0])
     A[3, 1] = 1.0
@@ -439,7 +439,7 @@ def _roll_model():
 
 @pytest.mark.parametrize("K", [0.5, 2.0])
 def test_critical_sample_period_of_the_roll_loop(K):
-    from workbench.sas import critical_sample_period
+    from workbench.dynamics.sas import critical_sample_period
 
     loop = Loop(name="bank hold", input="phi", surface="aileron", gain=-K)  # delta_a = -K phi
     t_crit = critical_sample_period(_roll_model(), [loop])
@@ -487,9 +487,9 @@ def test_pilot_closing_the_pitch_attitude_loop_of_the_nt33a():
 
 
 def test_report_shows_bare_and_augmented_and_the_loop_charts():
-    from workbench import charts
-    from workbench.report import build_view, render_html
-    from workbench.results import results_document
+    from workbench.report import charts
+    from workbench.report.compliance import build_view, render_html
+    from workbench.results.document import results_document
 
     cat = load_catalogue()
     doc = results_document(load_aircraft(DB / "boeing-747-yaw-damper.yaml"), catalogue=cat)
@@ -539,7 +539,7 @@ def test_vc24_altitude_hold_drives_the_phugoid_unstable():
 def test_loop_on_a_missing_axis_is_an_input_error():
     import dataclasses
 
-    from workbench.analysis import _check_loop_axes
+    from workbench.modes.analysis import _check_loop_axes
 
     ac = load_aircraft(DB / "boeing-747-100.yaml")
     fc = dataclasses.replace(ac.condition("FC2"), sas=(Loop(name="yd", input="r", surface="rudder", gain=1.0),))

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import yaml
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse
+from workbench.aircraft.loader import load_aircraft
 from workbench.cli import main
+from workbench.modes.analysis import analyse
 
 FILE = Path(__file__).parent / "data" / "c172p-jsbsim.yaml"
 GOOD = FILE.read_text()

@@ -15,9 +15,9 @@ from pathlib import Path
 import yaml
 from conftest import DB
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
-from workbench.metrics import compute_metrics
+from workbench.aircraft.loader import load_aircraft
+from workbench.metrics.registry import compute_metrics
+from workbench.modes.analysis import analyse_condition
 
 
 def _with_loop(tmp_path: Path, stem: str, cid: str, loop: dict) -> Path:

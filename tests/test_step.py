@@ -13,12 +13,12 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
+from workbench.aircraft.loader import load_aircraft
 from workbench.cli import main
-from workbench.linear_model import LON_STATES, LinearModel
-from workbench.sas import Loop
-from workbench.step import N_SIM, step_summary
+from workbench.dynamics.linear_model import LON_STATES, LinearModel
+from workbench.dynamics.sas import Loop
+from workbench.dynamics.step import N_SIM, step_summary
+from workbench.modes.analysis import analyse_condition
 
 S = control.tf("s")
 AIRPLANE_F = -(1841.3 * S + 1540.3) / (189.3 * S * (S**2 + 3.911 * S + 7.463))  # VC-03, theta/delta_e
@@ -108,7 +108,7 @@ def test_embedded_autothrottle_steady_state_is_the_final_value_theorem():
 
 
 def test_step_in_results_and_report(tmp_path):
-    from workbench import charts
+    from workbench.report import charts
 
     out = tmp_path / "r.json"
     assert main(["check", str(DB / "boeing-747-roskam.yaml"), "--json", str(out)]) == 0

@@ -12,17 +12,17 @@ import pytest
 import yaml
 from conftest import SUBPROCESS_LIMIT
 
-from workbench.aircraft import load_aircraft
-from workbench.atmosphere import isa
-from workbench.catalogue import BOOL, NUM, Formulas, load_catalogue
+from workbench.aircraft.atmosphere import isa
+from workbench.aircraft.database import embedded_path
+from workbench.aircraft.loader import load_aircraft
+from workbench.catalogue.grading import STATUS_CODES, WORSE
+from workbench.catalogue.records import BOOL, NUM, Formulas, load_catalogue
 from workbench.cli import main
-from workbench.database import embedded_path
-from workbench.evaluate import STATUS_CODES, WORSE
-from workbench.linear_model import lateral, longitudinal
-from workbench.sweep import Vary, make_grid, parse_vary, points, sweep_condition
-from workbench.sweep_models import lateral as stacked_lateral
-from workbench.sweep_models import longitudinal as stacked_longitudinal
-from workbench.sweep_run import SweepJob, run_sweep, swept_records
+from workbench.dynamics.linear_model import lateral, longitudinal
+from workbench.sweep.grid import Vary, make_grid, parse_vary, points, sweep_condition
+from workbench.sweep.models import lateral as stacked_lateral
+from workbench.sweep.models import longitudinal as stacked_longitudinal
+from workbench.sweep.run import SweepJob, run_sweep, swept_records
 
 # (aircraft, condition): modal, roll performance (navion, cessna), engine out (cessna: propellers, 747: jets)
 CASES = [
@@ -31,7 +31,7 @@ CASES = [
     ("cessna-310", "approach"),
     ("boeing-747-100", "FC2-ND"),
     ("boeing-747-100+", "FC2-ND"),  # with aileron travel and speeds (see _747_EXTRA)
-    # dimensional (converted at the condition, workbench.nondimensional): body axes, starred,
+    # dimensional (converted at the condition, workbench.dynamics.nondimensional): body axes, starred,
     # primed (747 FC2, NT-33A FC1); stability axes, unprimed (Navion nominal)
     ("boeing-747-100", "FC2"),
     ("nt-33a", "FC1"),
@@ -146,8 +146,8 @@ def test_point_equals_check(tmp_path, capsys, aid, cid):
 
 def _per_point(aid: str, cid: str, path: Path, pt: dict, tmp_path: Path) -> tuple[dict, dict]:
     """(sweep findings at the point as arrays, check's findings of the file's condition)."""
-    from workbench.analysis import analyse_condition
-    from workbench.results import condition_results
+    from workbench.modes.analysis import analyse_condition
+    from workbench.results.document import condition_results
 
     ref = _load(aid, tmp_path)
     fc = sweep_condition(ref, cid)

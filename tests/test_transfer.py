@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from conftest import DB
 
-from workbench.aircraft import load_aircraft
-from workbench.analysis import analyse_condition
+from workbench.aircraft.loader import load_aircraft
 from workbench.cli import main
-from workbench.transfer import INPUT_AXIS, OUTPUTS, from_polynomials, transfer_function
+from workbench.dynamics.transfer import INPUT_AXIS, OUTPUTS, from_polynomials, transfer_function
+from workbench.modes.analysis import analyse_condition
 
 AC = load_aircraft(DB / "nt-33a.yaml")
 PAIRS = [(i, o) for i, axis in INPUT_AXIS.items() for o in OUTPUTS[axis]]

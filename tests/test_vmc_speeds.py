@@ -23,15 +23,15 @@ import math
 import pytest
 from conftest import DB
 
-from workbench.aircraft import parse_aircraft
-from workbench.analysis import analyse_condition
-from workbench.atmosphere import isa
-from workbench.catalogue import load_catalogue
-from workbench.evaluate import evaluate_record
-from workbench.grading_context import condition_context as context
-from workbench.metrics import DECLARED, compute_metrics
-from workbench.report import _env, engine_out_view
-from workbench.results import condition_results
+from workbench.aircraft.atmosphere import isa
+from workbench.aircraft.loader import parse_aircraft
+from workbench.catalogue.context import condition_context as context
+from workbench.catalogue.grading import evaluate_record
+from workbench.catalogue.records import load_catalogue
+from workbench.metrics.registry import DECLARED, compute_metrics
+from workbench.modes.analysis import analyse_condition
+from workbench.report.compliance import _env, engine_out_view
+from workbench.results.document import condition_results
 
 KT = 1.6878099  # ft/s per kt
 RHO0 = isa(0.0).rho
@@ -206,7 +206,7 @@ def _with_speed(text: str, kt: float) -> str:
 def test_the_model_rescaled_in_speed_is_the_model_built_at_that_speed():
     """engine_out.model_at_speed against the lateral model the workbench builds from the same
     non-dimensional derivatives, density and alpha at the other speed (sea level)."""
-    from workbench.engine_out import model_at_speed
+    from workbench.metrics.engine_out import model_at_speed
 
     ca, _, _ = _run(C310)
     other, _, _ = _run(_with_speed(C310, 71.5))
@@ -220,8 +220,8 @@ def test_roll_away_from_the_dead_engine_at_vmcl_by_hand():
     gives delta_a = -Cl_dr delta_r / Cl_da with delta_r at full travel at VMCL): the roll is the
     full-aileron response, from rest, to the aileron left beyond that deflection toward the
     live (right) engine, through the model built at VMCL."""
-    from workbench.blocks import Surface
-    from workbench.roll import roll_response
+    from workbench.aircraft.blocks import Surface
+    from workbench.metrics.roll import roll_response
 
     ca, _, met = _run(_twin(TWIN, 0.0))
     vmcl = met["engine_out.vmcl"].value
@@ -244,8 +244,8 @@ def test_engine_out_roll_reversal_is_the_slower_direction():
     """23.157(a)/(b): in each direction; the twin's trim aileron is positive (toward the live
     engine), so rolling toward the dead engine has the whole travel plus the trim deflection
     to undo, and rolling toward the live engine has travel minus it: the latter is slower."""
-    from workbench.blocks import Surface
-    from workbench.roll import roll_response
+    from workbench.aircraft.blocks import Surface
+    from workbench.metrics.roll import roll_response
 
     ca, cache, met = _run(_twin(TWIN, 0.0))
     da = math.radians(met["engine_out.phi0.delta_a"].value)

@@ -22,7 +22,7 @@ from typing import Any
 
 import pint
 
-from .errors import quote
+from workbench.errors import quote
 
 __all__ = [
     "ureg", "Q_", "UnitParseError", "to_internal", "G0", "INTERNAL_UNITS", "BARE_NUMBERS", "MAX_QUANTITY_TEXT",

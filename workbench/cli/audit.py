@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import click
 
-from workbench.database import embedded_ids, resolve_aircraft
+from workbench.aircraft.database import embedded_ids, resolve_aircraft
 from workbench.errors import WorkbenchError
 from workbench.files import write_atomic
-from workbench.results import dumps, results_document
+from workbench.results.document import dumps, results_document
 
 from .common import catalogue_option, history_option, history_usable, load_catalogue_option, read_baseline, record_docs
 
@@ -50,7 +50,7 @@ def audit_cmd(
 
     Exit 0: nothing got worse; 1: a finding regressed, became not evaluated, lost margin
     beyond the tolerance, or was removed; 2: unusable inputs (nothing is written)."""
-    from workbench import audit
+    from workbench.audit import regression as audit
 
     names = list(aircraft) + (embedded_ids() if all_ else [])
     if not names:

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import click
 
-from workbench.database import resolve_aircraft
-from workbench.results import dumps, results_document, write_json
+from workbench.aircraft.database import resolve_aircraft
+from workbench.results.document import dumps, results_document, write_json
 
 from .common import catalogue_option, history_option, history_usable, load_catalogue_option, record_docs
 

@@ -41,7 +41,7 @@ catalogue_option = click.option(
 def load_catalogue_option(folder: str | None):
     from pathlib import Path
 
-    from workbench.catalogue import load_catalogue
+    from workbench.catalogue.records import load_catalogue
 
     return load_catalogue(Path(folder) if folder else None)
 
@@ -57,19 +57,19 @@ history_option = click.option(
 def history_path_of(path: str | None):
     from pathlib import Path
 
-    from workbench.history import default_path
+    from workbench.audit.history import default_path
 
     return Path(path) if path else default_path()
 
 
 def history_usable(history_path: str | None) -> None:
-    from workbench.history import check_usable
+    from workbench.audit.history import check_usable
 
     check_usable(history_path_of(history_path))
 
 
 def record_docs(docs: list[dict], command: str, history_path: str | None) -> str:
-    from workbench.history import record_run
+    from workbench.audit.history import record_run
 
     path = history_path_of(history_path)
     run_id = record_run(path, docs, command)
@@ -80,7 +80,8 @@ def read_baseline(given: str, aircraft: list[str], history_path: str | None):
     """The audit baseline ``given``: a results JSON file, or an entry of the history."""
     from pathlib import Path
 
-    from workbench import audit, history
+    from workbench.audit import history
+    from workbench.audit import regression as audit
 
     if Path(given).is_file() or not history.is_history_key(given):
         return audit.load_baseline_file(given)

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import click
 
-from workbench.catalogue import load_catalogue
-from workbench.database import resolve_aircraft
+from workbench.aircraft.database import resolve_aircraft
+from workbench.catalogue.records import load_catalogue
 from workbench.errors import WorkbenchError
-from workbench.gain_study import find_loop, gain_study
-from workbench.results import _round, write_json
+from workbench.results.document import _round, write_json
+from workbench.results.gain_study import find_loop, gain_study
 from workbench.units import UnitParseError, to_internal
 
 __all__ = ["gain_cmd", "parse_range", "summary_lines"]

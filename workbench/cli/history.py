@@ -12,7 +12,7 @@ from .common import console, history_option, history_path_of
 @history_option
 def history_cmd(history_path: str | None) -> None:
     """List the runs in the results history."""
-    from workbench.history import list_runs
+    from workbench.audit.history import list_runs
 
     path = history_path_of(history_path)
     if not path.exists():

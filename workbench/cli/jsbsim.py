@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from workbench.aircraft import CLASSES, PHASES, parse_aircraft
+from workbench.aircraft.loader import CLASSES, PHASES, parse_aircraft
 from workbench.errors import WorkbenchError
 from workbench.files import write_atomic
 from workbench.units import UnitParseError, to_internal
@@ -52,7 +52,7 @@ def import_jsbsim_cmd(
     out: str,
 ) -> None:
     """Trim and linearize a JSBSim MODEL and write an aircraft file (one condition per speed)."""
-    from workbench.jsbsim_import import Point, aircraft_yaml, guess_class, import_conditions
+    from workbench.importers.jsbsim import Point, aircraft_yaml, guess_class, import_conditions
 
     h = _quantity(altitude, "ft", "--altitude")
     points = [

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from workbench.database import embedded_headers
+from workbench.aircraft.database import embedded_headers
 
 LIST_WIDTH = 100  # columns of `workbench list`: a terminal or a pasted log line
 

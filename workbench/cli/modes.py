@@ -7,9 +7,9 @@ import math
 import click
 from rich.table import Table
 
-from workbench.analysis import ConditionAnalysis, analyse
-from workbench.database import embedded_ids, resolve_aircraft
-from workbench.modes import Mode
+from workbench.aircraft.database import embedded_ids, resolve_aircraft
+from workbench.modes.analysis import ConditionAnalysis, analyse
+from workbench.modes.identification import Mode
 
 from .common import console
 

@@ -9,11 +9,11 @@ from typing import Any
 
 import click
 
-from workbench.aircraft import InputWarning
-from workbench.database import embedded_ids, resolve_aircraft
+from workbench.aircraft.database import embedded_ids, resolve_aircraft
+from workbench.aircraft.loader import InputWarning
 from workbench.errors import WorkbenchError
 from workbench.files import cannot_write, make_folder
-from workbench.results import results_document
+from workbench.results.document import results_document
 
 from .common import catalogue_option, console, history_option, load_catalogue_option, read_baseline
 from .main import show_warning
@@ -65,8 +65,8 @@ def report_cmd(
 
     from rich.progress import Progress
 
-    from workbench.report import write_index
-    from workbench.report_control import load_control
+    from workbench.report.compliance import write_index
+    from workbench.report.control import load_control
 
     control = load_control(
         config_path,
@@ -121,8 +121,8 @@ def _report_job(
     """One aircraft's report (a process of its own when several are written)."""
     from pathlib import Path
 
-    from workbench.report import report_date
-    from workbench.report_control import baseline_changes, for_aircraft
+    from workbench.report.compliance import report_date
+    from workbench.report.control import baseline_changes, for_aircraft
 
     warnings.showwarning = show_warning
     with warnings.catch_warnings():
@@ -132,7 +132,7 @@ def _report_job(
     doc = results_document(ac, catalogue=cat)
     changes = None
     if base is not None and ac.id in base.documents:
-        from workbench import audit
+        from workbench.audit import regression as audit
 
         changes = baseline_changes(audit.audit_document(base, [doc], audit.DEFAULT_TOLERANCE))
     block = for_aircraft(control, ac.id, report_date(), changes, base.description if base is not None else None)
@@ -154,7 +154,7 @@ def _report_set(
     import tempfile
 
     from workbench.pool import signals_held
-    from workbench.report import write_report
+    from workbench.report.compliance import write_report
 
     try:
         stage = Path(tempfile.mkdtemp(dir=out, prefix=f".{doc['aircraft']}.", suffix=".partial"))

@@ -7,7 +7,7 @@ from typing import Any
 import click
 from rich.table import Table
 
-from workbench.catalogue import Record
+from workbench.catalogue.records import Record
 from workbench.errors import WorkbenchError
 
 from .common import catalogue_option, console, load_catalogue_option

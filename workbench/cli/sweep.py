@@ -9,12 +9,12 @@ from pathlib import Path
 
 import click
 
-from workbench.database import resolve_aircraft
+from workbench.aircraft.database import resolve_aircraft
 from workbench.errors import WorkbenchError
 from workbench.files import write_all
-from workbench.results import dumps
-from workbench.sweep import SweepError, make_grid, parse_vary, sweep_condition
-from workbench.typeset import quantity_text
+from workbench.report.typeset import quantity_text
+from workbench.results.document import dumps
+from workbench.sweep.grid import SweepError, make_grid, parse_vary, sweep_condition
 from workbench.units import UnitParseError, to_internal
 
 from .common import catalogue_option, console, load_catalogue_option
@@ -54,7 +54,7 @@ def _cg_ref(text: str | None, varies) -> float | None:
 def given_units(varies: tuple[str, ...]) -> dict[str, str]:
     """The unit each --vary quantity was given in (``speed=250kt:350kt:5`` -> kt), so the
     summary speaks the user's units; a plain number means the quantity's internal unit."""
-    from workbench.sweep import VARY_UNITS
+    from workbench.sweep.grid import VARY_UNITS
     from workbench.units import Q_
 
     out = {}
@@ -146,8 +146,8 @@ def sweep_cmd(
     """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from workbench.sweep_results import sweep_document, sweep_table, table_bytes
-    from workbench.sweep_run import SweepJob, run_sweep, swept_records
+    from workbench.sweep.document import sweep_document, sweep_table, table_bytes
+    from workbench.sweep.run import SweepJob, run_sweep, swept_records
 
     grid = make_grid([parse_vary(v) for v in varies])
     ref = _cg_ref(cg_ref, grid.varies)
@@ -172,7 +172,7 @@ def sweep_cmd(
     if table_out:
         outputs.append((table_out, table_bytes(sweep_table(job, res))))
     if report_dir:
-        from workbench.sweep_report import render_sweep_report
+        from workbench.report.sweep import render_sweep_report
 
         outputs.append((os.path.join(report_dir, f"{ac.id}-{fc.id}-sweep.html"), render_sweep_report(doc, res, job)))
     write_all(outputs)  # everything is rendered before anything is written

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import click
 
-from workbench.analysis import analyse_condition
-from workbench.database import resolve_aircraft
+from workbench.aircraft.database import resolve_aircraft
+from workbench.dynamics.linear_model import LAT_OUTPUTS, LON_OUTPUTS
+from workbench.dynamics.transfer import INPUT_AXIS, transfer_function
 from workbench.errors import InputError, WorkbenchError
-from workbench.linear_model import LAT_OUTPUTS, LON_OUTPUTS
-from workbench.results import write_json
-from workbench.transfer import INPUT_AXIS, transfer_function
+from workbench.modes.analysis import analyse_condition
+from workbench.results.document import write_json
 
 from .modes import _f
 
@@ -35,7 +35,7 @@ def tf_cmd(aircraft: str, condition: str, input_: str, output: str, json_out: st
         raise InputError(f"cannot form {output}/{input_}: {ca.not_evaluated[axis]}", file=ac.path, condition=fc.id)
     tf = transfer_function(ca.models[axis], input_, output)
     d = {"aircraft": ac.id, "condition": fc.id, **tf.as_dict()}
-    from workbench.results import _round  # the same rounding as the results document
+    from workbench.results.document import _round  # the same rounding as the results document
 
     d = _round(d)
     if json_out:

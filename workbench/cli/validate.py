@@ -11,8 +11,8 @@ from pathlib import Path
 
 import click
 
-from workbench.aircraft import read_text, validate_text
-from workbench.database import embedded_ids, embedded_path, reused_id_warning
+from workbench.aircraft.database import embedded_ids, embedded_path, reused_id_warning
+from workbench.aircraft.loader import read_text, validate_text
 from workbench.errors import InputError
 
 from .common import EXIT_INPUT

@@ -1,0 +1,1 @@
+"""Other sources of aircraft files: JSBSim models trimmed and linearized."""

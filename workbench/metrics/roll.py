@@ -1,0 +1,552 @@
+"""Roll performance: the response to an abrupt full roll-control input, over a stack of
+points (a sweep's N, or check's stack of one).
+
+MIL-F-8785C 3.3.4 times the bank-angle change from the first application of control,
+abrupt inputs, pitch controls fixed; here the rudder is fixed too (the conservative
+reading where the paragraph allows pedals). The input is a step of ``aileron.max``
+— a ramp when the file gives a ``rate_limit``, through a first-order lag when it gives
+an ``actuator`` time constant (the surface deflection is then a fifth state) — into the
+linear lateral-directional model, from wings level.
+
+One integration for every use (:func:`roll_run`): the exact discretization of the input
+sampled every :data:`DT` seconds and interpolated linearly between samples, i.e.
+``x[i] = x[i-1] Ad + u[i-1] G0 + (u[i] - u[i-1]) G1`` with ``Ad, G0, G1`` from the matrix
+exponential of each point's augmented matrix (:func:`expm_stack`; the recurrence
+``scipy.signal.lsim`` uses). A step is the constant input (``G1`` unused): exact. It runs for
+every point of the stack at once, one time sample per iteration (a loop over time, never
+over points). At each sample the bank-angle crossings are detected (the first sample at or
+past each angle, interpolated linearly; crossing samples are non-decreasing in the angle,
+so one pointer per point walks the sorted angles), and the first roll-rate peak and the
+first minimum after it (the roll-rate ratio) are found on the roll rate signed by the
+direction of the final bank, found first. The history itself is kept only when asked
+(check's stack of one, for the plotted response).
+
+A bank change from a steady bank (14 CFR 23.157: 30 deg to 30 deg the other way) is, in
+a linear model trimmed in that bank, the same change from wings level: 60 deg.
+Bank changes beyond about 60 deg leave the small-perturbation range of the model; the
+results say so.
+
+A bank angle not reached in the first :data:`T_MAX` seconds is not taken as never reached
+(:func:`beyond_run`): the control stays held, so the response continues from the last state
+with a constant input, x' = A x + B u. It is never reached only when that is proven — every
+mode convergent and the bound |phi_ss| + sum |c_i z_i| e^(Re(lambda_i) tau) of the modal
+solution below the angle (the held-control steady bank and what its decaying modes can
+still add); otherwise the run is continued (the same recurrence), :data:`T_MAX` at a time,
+until the angle is reached, the proof holds, or :data:`HORIZON` seconds, which is then a
+lower bound.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from workbench.aircraft.blocks import Surface
+from workbench.aircraft.loader import FlightCondition
+from workbench.dynamics.linear_model import LinearModel, StackedModel
+from workbench.metrics.values import MetricArray
+
+__all__ = [
+    "RollResponse", "roll_response", "roll_run", "RollRun", "time_to_bank", "first_crossing",
+    "nonlinear_cross_check", "BANK_ANGLES", "RUN_ANGLES", "DT", "T_MAX", "speed_range", "speed_range_tables",
+    "Beyond", "beyond_run", "HORIZON", "expm_stack", "roll_metrics", "ROLL_ANGLES", "SWEPT_ROLL",
+]
+
+DT = 0.005  # s
+T_MAX = 15.0  # s
+HORIZON = 600.0  # s: a held full-aileron run beyond it gives a lower bound, not a time
+BANK_ANGLES = (25, 30, 45, 50, 60, 90, 180, 360)  # deg
+#: every bank change a metric times (20: engine out, 40: the 20 deg to 20 deg reversal)
+RUN_ANGLES = tuple(sorted({*BANK_ANGLES, 20, 40}))
+LINEAR_LIMIT_DEG = 60.0
+
+
+def expm_stack(M: np.ndarray) -> np.ndarray:
+    """Matrix exponentials of a stack ``M[N, n, n]``: scaling and squaring (each matrix its
+    own scaling, so a result does not depend on the others in the stack) with an 18-term
+    Taylor series on norms at most 1/2 (truncation below 1e-22, far under rounding).
+    scipy.linalg.expm takes stacks too, but loops over them in Python (40x slower here)."""
+    norm = np.abs(M).sum(axis=1).max(axis=1)
+    s = np.maximum(0, np.ceil(np.log2(np.maximum(norm, 1e-300) / 0.5))).astype(int)
+    X = M / (2.0**s)[:, None, None]
+    E = np.broadcast_to(np.eye(M.shape[1]), M.shape) + X
+    term = X
+    for k in range(2, 19):
+        term = np.matmul(term, X) / k
+        E = E + term
+    for i in range(int(s.max(initial=0))):
+        E = np.where((s > i)[:, None, None], np.matmul(E, E), E)
+    return E
+
+
+def _discrete(F: np.ndarray, h: np.ndarray, ramp: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """(Ad [N, n, n], G0 [N, n], G1 [N, n] or None) of the row-vector recurrence
+    x[i] = x[i-1] Ad + u[i-1] G0 + (u[i] - u[i-1]) G1 of x' = F x + h u, u linear between
+    samples: the exponential of [[F dt, h dt, 0], [0, 0, 1], [0, 0, 0]] (without the last
+    row and column for a constant input)."""
+    N, n = F.shape[0], F.shape[1]
+    m = n + (2 if ramp else 1)
+    M = np.zeros((N, m, m))
+    M[:, :n, :n] = F * DT
+    M[:, :n, n] = h * DT
+    if ramp:
+        M[:, n, n + 1] = 1.0
+    E = expm_stack(np.swapaxes(M, 1, 2))
+    return np.ascontiguousarray(E[:, :n, :n]), E[:, n, :n], (E[:, n + 1, :n] if ramp else None)
+
+
+def _final_state(Ad: np.ndarray, g: np.ndarray, x0: np.ndarray, K: int) -> np.ndarray:
+    """x[K] of x[i] = x[i-1] Ad + g from x[0] = x0: x0 Ad^K + g (I + Ad + ... + Ad^(K-1)),
+    by doubling (the direction of the final bank before the run that needs it)."""
+    n = Ad.shape[1]
+    power = Ad.copy()  # Ad^m
+    total = np.broadcast_to(np.eye(n), Ad.shape).copy()  # I + ... + Ad^(m-1), m = 1
+    acc = np.zeros_like(Ad)  # the partial sum of the bits of K done so far
+    shift = np.broadcast_to(np.eye(n), Ad.shape).copy()  # Ad^(bits done)
+    while K:
+        if K & 1:
+            acc = acc + np.matmul(total, shift)
+            shift = np.matmul(shift, power)
+        total = total + np.matmul(total, power)
+        power = np.matmul(power, power)
+        K >>= 1
+    return np.einsum("ni,nij->nj", x0, shift) + np.einsum("ni,nij->nj", g, acc)
+
+
+class _Crossings:
+    """First sample at or past each bank angle (sorted), interpolated linearly between samples."""
+
+    def __init__(self, angles: list[float], n: int) -> None:
+        self.targets = np.append(np.radians(angles), np.inf)
+        self.next = np.zeros(n, dtype=np.intp)
+        self.times = np.full((len(angles) + 1, n), np.inf)
+
+    def update(self, t0: float, t1: float, a0: np.ndarray, a1: np.ndarray) -> None:
+        hit = np.nonzero(a1 >= self.targets[self.next])[0]
+        while hit.size:
+            tgt = self.targets[self.next[hit]]
+            lo, hi = a0[hit], a1[hit]
+            self.times[self.next[hit], hit] = t0 + (tgt - lo) * (t1 - t0) / (hi - lo)
+            self.next[hit] += 1
+            hit = hit[a1[hit] >= self.targets[self.next[hit]]]
+
+
+class _Ratio:
+    """MIL-F-8785C 3.3.2.2 roll-rate ratio, decided sample by sample on q = sign * p: the
+    rate at the first minimum after the first peak, in percent of the peak (100 when the
+    roll rate does not oscillate)."""
+
+    def __init__(self, n: int) -> None:
+        self.peak = np.zeros(n, dtype=bool)
+        self.low = np.zeros(n, dtype=bool)
+        self.q_peak = np.zeros(n)
+        self.q_low = np.zeros(n)
+
+    def update(self, q_prev: np.ndarray, dq_prev: np.ndarray, dq: np.ndarray) -> None:
+        """Sample j = i - 1 (value q_prev) with dq_prev = q[j] - q[j-1], dq = q[i] - q[j]."""
+        falling, rising = dq_prev < 0, dq >= 0
+        new_low = self.peak & ~self.low & falling & rising
+        np.copyto(self.q_low, q_prev, where=new_low)
+        self.low |= new_low
+        new_peak = ~self.peak & (dq_prev > 0) & (dq <= 0)
+        np.copyto(self.q_peak, q_prev, where=new_peak)
+        self.peak |= new_peak
+
+    def value(self) -> np.ndarray:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            r = 100.0 * self.q_low / self.q_peak
+        return np.where(self.peak & self.low, r, 100.0)
+
+
+def _advance(
+    Ad: np.ndarray,
+    G0: np.ndarray,
+    x0: np.ndarray,
+    steps: int,
+    t0: float,
+    cross: _Crossings | None = None,
+    ramp: tuple[np.ndarray, float, np.ndarray] | None = None,
+    ratio: tuple[_Ratio, np.ndarray, np.ndarray] | None = None,
+    record: bool = False,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """``steps`` samples of x[i] = x[i-1] Ad + u[i-1] G0 + (u[i] - u[i-1]) G1 for every point
+    at once from x0 [N, n] at t0; G0 already times the held input u (a constant input).
+    ``ramp`` (G1 [N, n], rate, amp [N]): u[i] = sign(amp) min(rate t[i], |amp|), G0 then per
+    unit input. ``cross``: the bank-angle crossings, ``ratio``: (the roll-rate ratio, cos and
+    sin of alpha0 signed by the final bank). Returns (the last state [N, n], the history
+    [steps + 1, N, n] when ``record``)."""
+    A3 = np.ascontiguousarray(Ad.transpose(1, 2, 0))  # [i, j, N]: x_new[j] = sum_i x[i] Ad[i, j]
+    x = np.ascontiguousarray(x0.T)
+    hist = np.empty((steps + 1, *x0.shape)) if record else None
+    if hist is not None:
+        hist[0] = x0
+    if ramp is not None:
+        G1, rate, amp = ramp
+        g0t, g1t = np.ascontiguousarray(G0.T), np.ascontiguousarray(G1.T)
+        u_of = lambda i: np.sign(amp) * np.minimum(rate * (t0 + DT * i), np.abs(amp))  # noqa: E731
+        ramp_end = int(np.ceil(np.max(np.abs(amp)) / rate / DT)) + 1 if rate > 0 else steps + 1
+        u_prev = u_of(0)
+        g3 = g0t * amp
+    else:
+        g3 = np.ascontiguousarray(G0.T)
+    a_prev = np.abs(x[3])
+    if ratio is not None:
+        rr, ca, sa = ratio
+        q_prev = ca * x[1] - sa * x[2]
+        dq_prev = np.zeros_like(q_prev)
+    for i in range(1, steps + 1):  # a loop over time samples; every point advances at once
+        if ramp is not None and i <= ramp_end:
+            u = u_of(i)
+            x = np.einsum("in,ijn->jn", x, A3) + g0t * u_prev + g1t * (u - u_prev)
+            u_prev = u
+        else:
+            x = np.einsum("in,ijn->jn", x, A3) + g3
+        a = np.abs(x[3])
+        if cross is not None:
+            cross.update(t0 + DT * (i - 1), t0 + DT * i, a_prev, a)
+        if ratio is not None:
+            q = ca * x[1] - sa * x[2]
+            dq = q - q_prev
+            if i >= 2:
+                rr.update(q_prev, dq_prev, dq)
+            q_prev, dq_prev = q, dq
+        if hist is not None:
+            hist[i] = x.T
+        a_prev = a
+    return np.ascontiguousarray(x.T), hist
+
+
+@dataclass(frozen=True)
+class RollRun:
+    """The full-aileron run of a stack of N points: the crossing times of :data:`RUN_ANGLES`
+    ([len, N], inf: not reached within the run), the roll-rate ratio [N], the held system
+    x' = F x + bu after the run from ``x_end`` (phi is state 3), and the history when kept."""
+
+    times: np.ndarray
+    ratio: np.ndarray
+    F: np.ndarray  # [N, n, n]
+    bu: np.ndarray  # [N, n]
+    x_end: np.ndarray  # [N, n]
+    alpha0: np.ndarray  # [N]
+    t: np.ndarray  # [T] s
+    x: np.ndarray | None = None  # [T, N, n]
+    u: np.ndarray | None = None  # [T, N] the input applied (the command, or the ramp)
+
+    def time_to(self, bank_deg: float) -> np.ndarray:
+        """The first time |phi| reaches ``bank_deg`` within the run per point (inf: not reached)."""
+        return self.times[RUN_ANGLES.index(bank_deg)]
+
+    def time_beyond(self, bank_deg: float) -> tuple[np.ndarray, np.ndarray]:
+        """(time, steady bank deg) per point with the control held after the run
+        (:func:`beyond_run`): inf only where proven never reached, NaN past the horizon."""
+        t = self.time_to(bank_deg).copy()
+        steady = np.full(t.size, np.nan)
+        late = np.nonzero(np.isinf(t))[0]
+        if late.size:
+            t0 = float(self.t[-1])
+            t[late], steady[late] = beyond_run(self.F[late], self.bu[late], self.x_end[late], t0, bank_deg)
+        return t, steady
+
+
+def roll_run(
+    lat: StackedModel, amp: np.ndarray, rate_limit: float | None = None, actuator: float | None = None,
+    record: bool = False,
+) -> RollRun:
+    """Full aileron (rudder fixed) from trimmed wings-level flight for every point of ``lat``:
+    a step of ``amp`` [N] (rad, signed), a ramp at ``rate_limit`` (rad/s) to it, through a
+    first-order lag of ``actuator`` seconds (the deflection becomes state 4)."""
+    A, b = lat.A, lat.B[:, :, 0]
+    N, n = A.shape[0], A.shape[1]
+    amp = np.broadcast_to(np.asarray(amp, dtype=float), (N,))
+    if actuator is not None:
+        # delta_dot = (delta_cmd - delta)/tau, the surface deflection becomes a state
+        F = np.zeros((N, n + 1, n + 1))
+        F[:, :n, :n], F[:, :n, n] = A, b
+        F[:, n, n] = -1.0 / actuator
+        h = np.zeros((N, n + 1))
+        h[:, n] = 1.0 / actuator
+    else:
+        F, h = A, b
+    Ad, G0, G1 = _discrete(F, h, rate_limit is not None)
+    steps = int(round(T_MAX / DT))
+    t = DT * np.arange(steps + 1)
+    x0 = np.zeros((N, F.shape[1]))
+    ramp = None if rate_limit is None or G1 is None else (G1, rate_limit, amp)
+    g = G0 if ramp is not None else G0 * amp[:, None]
+    if ramp is None:
+        last = _final_state(Ad, g, x0, steps)[:, 3]
+    else:  # the ramp: the same recurrence run once to find the direction of the final bank
+        last = _advance(Ad, g, x0, steps, 0.0, ramp=ramp)[0][:, 3]
+    sign = np.where(last == 0, 1.0, np.sign(last))
+    cross, ratio = _Crossings(list(RUN_ANGLES), N), _Ratio(N)
+    ca, sa = np.cos(lat.alpha0) * sign, np.sin(lat.alpha0) * sign
+    x_end, hist = _advance(Ad, g, x0, steps, 0.0, cross, ramp, (ratio, ca, sa), record)
+    u = None
+    if hist is not None:
+        if actuator is not None:
+            u = hist[:, :, n]
+        elif rate_limit is not None:
+            u = np.sign(amp) * np.minimum(rate_limit * t[:, None], np.abs(amp))
+        else:
+            u = np.broadcast_to(amp, (t.size, N)).copy()
+    return RollRun(cross.times[:-1], ratio.value(), F, h * amp[:, None], x_end, lat.alpha0, t, hist, u)
+
+
+def _never(A: np.ndarray, bu: np.ndarray, x: np.ndarray, target: float) -> np.ndarray:
+    """The steady bank |phi_ss| (rad) per point where ``x' = A x + bu`` from ``x`` is proven
+    never to reach |phi| = target, else NaN. Needs every eigenvalue in the left half plane
+    and a well-conditioned eigenvector matrix (the modal bound is then exact up to rounding)."""
+    out = np.full(A.shape[0], np.nan)
+    lam, V = np.linalg.eig(A)
+    with np.errstate(all="ignore"):
+        ok = np.all(lam.real < 0, axis=1) & (np.linalg.cond(V) <= 1e8)
+    idx = np.nonzero(ok)[0]
+    if idx.size == 0:
+        return out
+    x_ss = -np.linalg.solve(A[idx], bu[idx][:, :, None])[:, :, 0]
+    z = np.linalg.solve(V[idx], (x[idx] - x_ss)[:, :, None].astype(complex))[:, :, 0]
+    phi_ss = np.abs(x_ss[:, 3])
+    bound = phi_ss + np.sum(np.abs(V[idx, 3, :] * z), axis=1)  # e^(Re lambda tau) <= 1 for tau >= 0
+    out[idx] = np.where(bound < target * (1.0 - 1e-9), phi_ss, np.nan)
+    return out
+
+
+def beyond_run(
+    A: np.ndarray, bu: np.ndarray, x: np.ndarray, t0: float, bank_deg: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """When |phi| first reaches ``bank_deg`` after ``t0`` for each point of a stack, the state
+    there being ``x`` [N, n] and the input held (x' = A x + bu; phi is state 3): by the same
+    recurrence and interpolation as the run, continued T_MAX at a time up to HORIZON.
+    Returns (time: inf where proven never reached, NaN not reached by HORIZON (a lower
+    bound); the steady bank in deg where never reached, else NaN)."""
+    target = math.radians(bank_deg)
+    N = A.shape[0]
+    Ad, gd, _ = _discrete(A, bu, False)
+    time, steady = np.full(N, np.nan), np.full(N, np.nan)
+    active = np.arange(N)
+    x = np.array(x, dtype=float)
+    t = t0
+    while t < HORIZON - DT / 2 and active.size:
+        never = _never(A[active], bu[active], x[active], target)
+        proven = ~np.isnan(never)
+        time[active[proven]], steady[active[proven]] = np.inf, np.degrees(never[proven])
+        active = active[~proven]
+        if not active.size:
+            break
+        steps = int(round(min(T_MAX, HORIZON - t) / DT))
+        cross = _Crossings([bank_deg], active.size)
+        x[active], _ = _advance(Ad[active], gd[active], x[active], steps, t, cross)
+        hit = np.isfinite(cross.times[0])
+        time[active[hit]] = cross.times[0][hit]
+        active = active[~hit]
+        t += steps * DT
+    return time, steady
+
+
+@dataclass(frozen=True)
+class Beyond:
+    """``reached`` at ``time``; ``never`` (proven; ``time`` inf, ``steady`` the held-control
+    steady bank in deg); ``bound``: not reached within ``time`` = HORIZON, a lower bound."""
+
+    kind: str
+    time: float
+    steady: float | None = None
+
+
+@dataclass(frozen=True)
+class RollResponse:
+    """One point's run (a :class:`RollRun` of a stack of one, its history kept): what check
+    reports and plots."""
+
+    run: RollRun
+    command: float  # rad
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.run.t
+
+    def _x(self, j: int) -> np.ndarray:
+        assert self.run.x is not None
+        return self.run.x[:, 0, j]
+
+    @property
+    def phi(self) -> np.ndarray:  # rad, body-axis bank angle
+        return self._x(3)
+
+    @property
+    def p(self) -> np.ndarray:  # rad/s, body-axis roll rate
+        a = float(self.run.alpha0[0])
+        return math.cos(a) * self._x(1) - math.sin(a) * self._x(2)
+
+    @property
+    def beta(self) -> np.ndarray:  # rad
+        return self._x(0)
+
+    @property
+    def delta(self) -> np.ndarray:  # rad, aileron deflection actually applied
+        assert self.run.u is not None
+        return self.run.u[:, 0]
+
+    def time_to(self, bank_deg: float) -> float | None:
+        """First time |phi| reaches ``bank_deg`` (interpolated), or None within the run."""
+        t = float(self.run.time_to(bank_deg)[0])
+        return None if math.isinf(t) else t
+
+    def time_beyond(self, bank_deg: float) -> Beyond:
+        """The time to ``bank_deg`` with the control held after the run (:func:`beyond_run`)."""
+        t, steady = self.run.time_beyond(bank_deg)
+        if math.isnan(t[0]):
+            return Beyond("bound", HORIZON)
+        if math.isinf(t[0]):
+            return Beyond("never", math.inf, float(steady[0]))
+        return Beyond("reached", float(t[0]))
+
+    def roll_rate_ratio(self) -> float:
+        """MIL-F-8785C 3.3.2.2: roll rate at the first minimum after the first peak, as a
+        percentage of the rate at that peak (the command is held at least until the bank
+        has changed 90 deg, so the whole run counts). 100 when the roll rate does not
+        oscillate."""
+        return float(self.run.ratio[0])
+
+
+def roll_response(model: LinearModel, aileron: Surface, sign: float = 1.0) -> RollResponse:
+    """Response of the lateral model to full aileron (rudder fixed) from trimmed wings-level
+    flight: :func:`roll_run` of the stack of one, its history kept."""
+    amp = aileron.travel(sign)
+    assert amp is not None
+    command = amp * sign
+    run = roll_run(StackedModel.of([model]), np.array([command]), aileron.rate_limit, aileron.actuator, record=True)
+    return RollResponse(run, command)
+
+
+def first_crossing(t: np.ndarray, phi: np.ndarray, bank_deg: float) -> float | None:
+    """First time |phi| (rad) of a simulator's history reaches ``bank_deg``, interpolated
+    between samples; None if never."""
+    target = math.radians(bank_deg)
+    a = np.abs(phi)
+    idx = np.nonzero(a >= target)[0]
+    if idx.size == 0:
+        return None
+    i = int(idx[0])
+    if i == 0:
+        return 0.0
+    t0, t1, a0, a1 = t[i - 1], t[i], a[i - 1], a[i]
+    return float(t0 + (target - a0) * (t1 - t0) / (a1 - a0))
+
+
+def nonlinear_cross_check(
+    response: RollResponse, t: list[float], phi: list[float], angles: tuple[int, ...] = BANK_ANGLES
+) -> list[tuple[int, float | None, float | None]]:
+    """(bank deg, linear time, nonlinear time) for a simulated history ``t`` [s], ``phi`` [rad].
+
+    The simulator's bank angle is an Euler angle that wraps at 180 deg; it is unwrapped
+    before the crossings are found, so 180 and 360 deg rolls are timed too."""
+    tt, pp = np.asarray(t, dtype=float), np.unwrap(np.asarray(phi, dtype=float))
+    return [(a, response.time_to(a), first_crossing(tt, pp, a)) for a in angles]
+
+
+def time_to_bank(response: RollResponse, angles: tuple[int, ...] = BANK_ANGLES) -> dict[int, float | None]:
+    return {a: response.time_to(a) for a in angles}
+
+
+# ------------------------------------------------------------------ the sweep's metrics
+
+#: metric -> bank-angle change (deg), as workbench.metrics.performance defines them
+ROLL_ANGLES = {
+    **{f"roll_performance.time_to_bank_{a}": float(a) for a in BANK_ANGLES},
+    "roll_performance.time_reverse_30": 60.0,
+    "roll_performance.time_reverse_20": 40.0,
+    "engine_out.time_to_bank_20": 20.0,
+}
+SWEPT_ROLL = (*ROLL_ANGLES, "roll_rate_oscillation.ratio")
+
+
+def _aileron_problem(fc: FlightCondition, lat: StackedModel | None) -> str | None:
+    c = fc.controls
+    a = c.aileron if c is not None else None
+    if lat is None:
+        return "the lateral model (the condition gives no lateral derivatives)"
+    if a is None or (a.max is None and a.max_up is None and a.max_down is None):
+        return "needs controls.aileron.max (the full roll-control deflection)"
+    return None
+
+
+def roll_metrics(fc: FlightCondition, lat: StackedModel | None) -> dict[str, MetricArray]:
+    """The roll-performance metrics of every point of ``lat`` (the runs check makes, over N)."""
+    n = lat.A.shape[0] if lat is not None else 0
+    why = _aileron_problem(fc, lat)
+    if why is not None or lat is None:
+        nan = np.full(n, np.nan)
+        out = {k: MetricArray(nan, "s", why or "") for k in ROLL_ANGLES}
+        out["roll_rate_oscillation.ratio"] = MetricArray(nan, "percent", why or "")
+        return out
+    assert fc.controls is not None and fc.controls.aileron is not None
+    a = fc.controls.aileron
+    amp = a.travel(1.0)
+    assert amp is not None
+    run = roll_run(lat, np.full(n, amp), a.rate_limit, a.actuator)
+    out = {}
+    for k, angle in ROLL_ANGLES.items():
+        # not reached in the run: continued as performance._time_to does (inf only where
+        # proven never reached, NaN past the horizon)
+        why = f"not reached in {HORIZON:g} s of full aileron held (a lower bound)"
+        out[k] = MetricArray(run.time_beyond(angle)[0], "s", why)
+    out["roll_rate_oscillation.ratio"] = MetricArray(run.ratio, "percent", "")
+    return out
+
+
+KT = 1.6878099  # ft/s per knot
+
+
+def speed_range_tables(klass: str, speeds) -> list[list[tuple[str, float, float, bool]]] | None:
+    """The speed-range tables of :func:`speed_range`, Level 1 first: (name, low, high,
+    high included), EAS in ft/s. None when the needed speeds are missing or the class has
+    no speed ranges."""
+    if speeds is None or speeds.Vmin is None or speeds.Vmax is None:
+        return None
+    vmin, vmax = speeds.Vmin, speeds.Vmax
+    vomin = speeds.Vo_min if speeds.Vo_min is not None else vmin
+    vomax = speeds.Vo_max if speeds.Vo_max is not None else vmax
+    if klass == "IV":
+        level1 = [
+            ("VL", vomin, vmin + 20 * KT, False),
+            ("L", max(vmin + 20 * KT, vomin), 1.4 * vmin, False),
+            ("M", 1.4 * vomin, min(0.7 * vmax, vomax), False),
+            ("H", min(0.7 * vmax, vomax), vomax, True),
+        ]
+        level23 = [
+            ("VL", vmin, vmin + 20 * KT, True),
+            ("L", vmin + 20 * KT, 1.4 * vmin, False),
+            ("M", 1.4 * vmin, 0.7 * vmax, False),
+            ("H", 0.7 * vmax, vmax, True),
+        ]
+    elif klass == "III":
+        level1 = [
+            ("L", vomin, 1.8 * vmin, False),
+            ("M", max(1.8 * vmin, vomin), min(0.7 * vmax, vomax), False),
+            ("H", min(0.7 * vmax, vomax), vomax, True),
+        ]
+        level23 = [("L", vmin, 1.8 * vmin, False), ("M", 1.8 * vmin, 0.7 * vmax, False), ("H", 0.7 * vmax, vmax, True)]
+    else:
+        return None
+    return [level1, level23]
+
+
+def speed_range(klass: str, V_eas: float, speeds) -> str | None:
+    """MIL-F-8785C speed range (3.3.4.1 Class IV, 3.3.4.2 Class III) of an equivalent airspeed.
+
+    The Level 1 definitions (operational envelope, Vo_min/Vo_max) are used; a speed they
+    leave in no range (they have gaps when Vo_min > Vmin) falls back to the Level 2 and 3
+    definitions (Vmin/Vmax). None when the needed speeds are missing.
+    """
+    tables = speed_range_tables(klass, speeds)
+    if tables is None:
+        return None
+    v = V_eas
+    for table in tables:
+        for name, lo, hi, closed in table:
+            if lo <= v < hi or (closed and v == hi):
+                return name
+    return None

@@ -1,0 +1,199 @@
+"""One flight condition, analysed: its linear models and identified modes.
+
+This is the computation stage of the pipeline (aircraft -> models -> modes); it holds
+no formatting. A condition with a ``sas`` block is analysed twice: the bare airframe
+(``bare_models``, ``bare_modes``) and the augmented one (``models``, ``modes``: the loops
+closed, see sas.py), which every later stage grades. An axis without data is kept as a
+reason, so that every later stage can say *why* something was not evaluated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from workbench.aircraft.loader import Aircraft, FlightCondition, emit_warnings
+from workbench.dynamics.linear_model import LinearModel, ModelError, lateral, longitudinal
+from workbench.dynamics.sas import Augmented, close
+from workbench.errors import InputError
+from workbench.modes.identification import ModeSet, identify, identify_closed_loop
+
+__all__ = [
+    "ConditionAnalysis", "analyse", "analyse_condition", "estimated_inputs_of", "close_loops", "identify_augmented",
+]
+
+AXES = ("longitudinal", "lateral")
+
+# Which estimated inputs a metric's value rests on. Every input outside the optional blocks
+# (derivatives, aero coefficients, trim, Mach, mass, inertia) and the loops (``sas``, the
+# autothrottle's ``controls.throttle``) enters the linear model, so every metric; an input
+# of a block enters only the metrics that read that block (a metric name starts with one of
+# the prefixes). ``n_L`` is the limit-formula variable from ``limits.n_limit``;
+# ``controls.controller`` decides applicability only, never a value.
+_BLOCK_READERS: dict[str, tuple[str, ...]] = {
+    "controls.aileron": ("roll_performance.", "roll_rate_oscillation.", "engine_out."),
+    "controls.rudder": ("engine_out.", "pedal_force."),
+    "controls.elevator": ("stick_force", "speed_stability.", "static_margin.stick_free", "pitch_force"),
+    "controls.controller": (),
+    "engines": ("engine_out.",),
+    "engine_out": ("engine_out.",),
+    "speeds": ("engine_out.",),
+    "limits.n_limit": ("stick_force_at_limit", "n_L"),
+    "limits": (),
+}
+_MODEL_BLOCKS = ("sas", "controls.throttle")
+
+
+def _readers(path: str) -> tuple[str, ...] | None:
+    """The metric prefixes reading the input at ``path``; None: every metric (the model)."""
+    if any(path == b or path.startswith(b + ".") for b in _MODEL_BLOCKS):
+        return None
+    block = max((b for b in _BLOCK_READERS if path == b or path.startswith(b + ".")), key=len, default=None)
+    if block is None:
+        head = path.split(".", 1)[0]
+        return () if head in ("controls", "engines", "engine_out", "speeds", "limits") else None
+    return _BLOCK_READERS[block]
+
+
+def estimated_inputs_of(names: frozenset[str] | set[str], estimated: tuple[str, ...]) -> list[str]:
+    """The estimated inputs (condition-relative paths, aircraft-level ones included) that the
+    metrics and formula variables ``names`` rest on, in the order given."""
+    out = []
+    for path in estimated:
+        readers = _readers(path)
+        if readers is None or any(n.startswith(r) for n in names for r in readers):
+            out.append(path)
+    return out
+
+
+@dataclass(frozen=True)
+class ConditionAnalysis:
+    aircraft: Aircraft
+    condition: FlightCondition
+    models: dict[str, LinearModel]
+    modes: dict[str, ModeSet]
+    not_evaluated: dict[str, str] = field(default_factory=dict)
+    bare_models: dict[str, LinearModel] = field(default_factory=dict)  # only with loops
+    bare_modes: dict[str, ModeSet] = field(default_factory=dict)
+    augmented: dict[str, Augmented] = field(default_factory=dict)
+
+    @property
+    def is_augmented(self) -> bool:
+        return bool(self.augmented)
+
+    def bare(self) -> ConditionAnalysis:
+        """The same condition without its loops."""
+        if not self.augmented:
+            return self
+        return ConditionAnalysis(self.aircraft, self.condition, self.bare_models, self.bare_modes, self.not_evaluated)
+
+    @property
+    def assumptions(self) -> tuple[str, ...]:
+        out: list[str] = []
+        for axis in AXES:
+            if axis in self.models:
+                out.extend(self.models[axis].assumptions)
+        return tuple(dict.fromkeys(out))  # a coupled state space states its assumptions once per axis
+
+    def mode(self, name: str):
+        for ms in self.modes.values():
+            if name in ms.modes:
+                return ms.modes[name]
+        return None
+
+
+def _identify(ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel) -> ModeSet:
+    try:
+        return identify(model)
+    except np.linalg.LinAlgError:
+        raise InputError(
+            f"the {axis} model has no eigen-decomposition (check the derivatives)", file=ac.path, condition=fc.id
+        ) from None
+
+
+def identify_augmented(ac: Aircraft, fc: FlightCondition, axis: str, aug: Augmented, bare: ModeSet) -> ModeSet:
+    try:
+        with np.errstate(all="ignore"):
+            return identify_closed_loop(aug.model, bare, aug.eigenvalues_scaled)
+    except (np.linalg.LinAlgError, ValueError):
+        raise InputError(
+            f"the augmented {axis} model has no eigen-decomposition (a defective closed loop)",
+            file=ac.path, condition=fc.id, key="sas",
+        ) from None
+
+
+def close_loops(
+    ac: Aircraft, fc: FlightCondition, axis: str, model: LinearModel, gains: dict[str, float]
+) -> Augmented:
+    loops = [lp for lp in fc.sas or () if lp.axis == axis]
+    loops = [lp.model_copy(update={"gain": gains[lp.name]}) if lp.name in gains else lp for lp in loops]
+    try:
+        with np.errstate(all="ignore"):
+            return close(model, loops)
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        raise InputError(
+            f"the {axis} loops cannot be closed: {exc}", file=ac.path, condition=fc.id, key="sas"
+        ) from None
+
+
+def _check_loop_axes(ac: Aircraft, fc: FlightCondition, models: dict[str, LinearModel]) -> None:
+    for lp in fc.sas or ():
+        if lp.axis not in models:
+            raise InputError(
+                f"loop {lp.name!r} needs the {lp.axis} model, which the condition does not give",
+                file=ac.path,
+                condition=fc.id,
+                key="sas",
+            )
+
+
+def _bare_models(ac: Aircraft, fc: FlightCondition) -> tuple[dict[str, LinearModel], dict[str, str]]:
+    models: dict[str, LinearModel] = {}
+    missing: dict[str, str] = {}
+    for axis, build in (("longitudinal", longitudinal), ("lateral", lateral)):
+        try:
+            with np.errstate(all="ignore"):
+                model = build(ac, fc)
+        except (ModelError, ZeroDivisionError, OverflowError) as exc:
+            raise InputError(f"{axis} model: {exc}", file=ac.path, condition=fc.id) from None
+        if model is None:
+            missing[axis] = f"the condition gives no {axis} derivatives"
+            continue
+        if not np.all(np.isfinite(model.A)) or not np.all(np.isfinite(model.B)):
+            raise InputError(
+                f"the {axis} model has non-finite coefficients (check the derivatives)", file=ac.path, condition=fc.id
+            )
+        models[axis] = model
+    return models, missing
+
+
+def analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None = None) -> ConditionAnalysis:
+    """Models and modes of one condition; with ``sas`` loops, the augmented ones (``gains``
+    overrides loop gains by loop name, for gain studies)."""
+    ca = _analyse_condition(ac, fc, gains)
+    emit_warnings(ac, fc)  # the condition's input warnings, shown once it is analysed (not when it fails)
+    return ca
+
+
+def _analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None) -> ConditionAnalysis:
+    bare, missing = _bare_models(ac, fc)
+    bare_modes = {axis: _identify(ac, fc, axis, m) for axis, m in bare.items()}
+    if not fc.sas:
+        return ConditionAnalysis(ac, fc, bare, bare_modes, missing)
+    _check_loop_axes(ac, fc, bare)
+    augmented = {
+        axis: close_loops(ac, fc, axis, m, gains or {})
+        for axis, m in bare.items()
+        if any(lp.axis == axis for lp in fc.sas)
+    }
+    models = {axis: augmented[axis].model if axis in augmented else m for axis, m in bare.items()}
+    modes = {
+        axis: identify_augmented(ac, fc, axis, augmented[axis], bare_modes[axis]) if axis in augmented else ms
+        for axis, ms in bare_modes.items()
+    }
+    return ConditionAnalysis(ac, fc, models, modes, missing, bare, bare_modes, augmented)
+
+
+def analyse(ac: Aircraft) -> list[ConditionAnalysis]:
+    return [analyse_condition(ac, fc) for fc in ac.conditions]

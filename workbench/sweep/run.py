@@ -1,0 +1,225 @@
+"""Running a sweep: blocks of grid points through the stacked models, the vectorised
+metrics and the vectorised catalogue evaluation, in one process or several.
+
+The grid is cut into blocks of :data:`BLOCK` points whatever the number of workers, and
+the blocks are put back in grid order, so the results do not depend on ``--workers``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from workbench.aircraft.loader import Aircraft, FlightCondition
+from workbench.catalogue.context import points_context
+from workbench.catalogue.grading import RecordArrays, applicable_records, evaluate_record_arrays
+from workbench.catalogue.records import Catalogue, Record
+from workbench.dynamics.linear_model import lateral as lateral_of
+from workbench.dynamics.linear_model import longitudinal as longitudinal_of
+from workbench.metrics.engine_out import SWEPT_ENGINE_OUT, engine_out_metrics
+from workbench.metrics.performance import RHO0
+from workbench.metrics.registry import DECLARED, PENDING, STEADY, acting_loops, steady_not_computed
+from workbench.metrics.roll import SWEPT_ROLL, roll_metrics
+from workbench.metrics.values import MetricArray
+from workbench.modes.analysis import close_loops, identify_augmented
+from workbench.modes.identification import ModeArrays, identify_stack
+from workbench.pool import worker_pool
+from workbench.sweep.grid import Grid, Points, points
+from workbench.sweep.metrics import SWEPT_MODAL, modal_metrics
+from workbench.sweep.models import StackedModel, lateral, longitudinal
+
+__all__ = ["SweepJob", "SweepResult", "run_sweep", "BLOCK", "SWEPT", "swept_records"]
+
+BLOCK = 8192
+SWEPT = frozenset((*SWEPT_MODAL, *SWEPT_ROLL, *SWEPT_ENGINE_OUT))
+#: what the sweep can evaluate: its own metrics, and those no version computes yet (not evaluated, as in check)
+EVALUABLE = SWEPT | frozenset(PENDING)
+
+
+@dataclass(frozen=True)
+class SweepJob:
+    aircraft: Aircraft
+    condition: FlightCondition
+    grid: Grid
+    cg_ref: float | None
+    records: tuple[tuple[Record, str, str], ...]  # (record, document, grading) swept
+
+
+@dataclass
+class SweepResult:
+    """Per point (grid order): the flight condition, the metrics and each record's findings."""
+
+    flight: dict[str, np.ndarray]
+    metrics: dict[str, MetricArray]
+    findings: dict[str, RecordArrays]
+
+
+def swept_records(catalogue: Catalogue, basis: tuple[str, ...]) -> tuple[list, list[dict[str, str]]]:
+    """(records the sweep evaluates, [{requirement, reason}] of the others)."""
+    swept, skipped = [], []
+    for rec, doc, grading in applicable_records(catalogue, basis):
+        if rec.kind == "qualitative":
+            skipped.append({"requirement": rec.id, "reason": "qualitative requirement (no number to sweep)"})
+            continue
+        if rec.kind == "definition":
+            skipped.append({"requirement": rec.id, "reason": "definition (a quantity reported by check, never graded)"})
+            continue
+        other = [m for m in rec.metrics if m not in EVALUABLE]
+        if other:
+            reason = f"needs {', '.join(other)}, not computed by the sweep (use workbench check)"
+            skipped.append({"requirement": rec.id, "reason": reason})
+            continue
+        swept.append((rec, doc, grading))
+    return swept, skipped
+
+
+def _flight(P: Points) -> dict[str, np.ndarray]:
+    return {
+        "speed": P.V,
+        "altitude": P.altitude,
+        "weight": P.weight,
+        "cg_shift": P.cg,
+        "mach": P.mach,
+        "qbar": P.qbar,
+        "equivalent_airspeed": P.V * np.sqrt(P.rho / RHO0),
+        "CL": P.CL,
+        "alpha": np.degrees(P.alpha0),
+    }
+
+
+FLIGHT_UNITS = {
+    "speed": "ft/s",
+    "altitude": "ft",
+    "weight": "lbf",
+    "cg_shift": "dimensionless",
+    "mach": "dimensionless",
+    "qbar": "lbf/ft^2",
+    "equivalent_airspeed": "ft/s",
+    "CL": "dimensionless",
+    "alpha": "deg",
+}
+
+
+def evaluate_block(job: SweepJob, index: np.ndarray) -> SweepResult:
+    """Everything about the grid points ``index``."""
+    ac, fc = job.aircraft, job.condition
+    P = points(ac, fc, job.grid, index, job.cg_ref)
+    with np.errstate(all="ignore"):
+        lon: StackedModel | None = longitudinal(ac, P) if fc.has_longitudinal else None
+        lat: StackedModel | None = lateral(ac, P) if fc.has_lateral else None
+        closed = _closed_loops(ac, fc, P, {"longitudinal": lon, "lateral": lat})
+        c_lon, c_lat = (closed[a][0] if a in closed else m for a, m in (("longitudinal", lon), ("lateral", lat)))
+        metrics, modes = modal_metrics(c_lon, c_lat, {a: ms for a, (_m, ms) in closed.items()})
+        metrics.update(roll_metrics(fc, c_lat))
+        metrics.update(engine_out_metrics(fc, P, lat))  # a steady state: the bare airframe's (below)
+        _steady_states(fc, frozenset(closed), metrics)
+    axes = frozenset(a for a, m in (("longitudinal", lon), ("lateral", lat)) if m is not None)
+    for name in SWEPT:  # an axis without data: its metrics are not available
+        if name not in metrics:
+            metrics[name] = MetricArray(np.full(P.size, np.nan), DECLARED[name], "no model of this axis")
+    for name, (unit, needs) in PENDING.items():
+        metrics[name] = MetricArray(np.full(P.size, np.nan), unit, f"needs {needs}")
+    ctx = points_context(job.aircraft, job.condition, P, metrics, modes, axes)
+    findings = {rec.id: evaluate_record_arrays(rec, grading, ctx) for rec, _doc, grading in job.records}
+    return SweepResult(_flight(P), metrics, findings)
+
+
+def _closed_loops(
+    ac: Aircraft, fc: FlightCondition, P: Points, bare: dict[str, StackedModel | None]
+) -> dict[str, tuple[StackedModel, ModeArrays]]:
+    """Per axis with ``sas`` loops: the stack of closed-loop models and their modes. Closing
+    loops and following the closed-loop roots from the bare airframe's modes are per system
+    (``workbench.modes.analysis``, exactly what `check` does), so they run point by point; the
+    closed systems of one axis have equal size and are stacked for the metrics."""
+    out: dict[str, tuple[StackedModel, ModeArrays]] = {}
+    for axis, stack in bare.items():
+        if stack is None or not any(lp.axis == axis for lp in fc.sas or ()):
+            continue
+        template = (longitudinal_of if axis == "longitudinal" else lateral_of)(ac, P.given)
+        assert template is not None
+        bare_modes = identify_stack(stack)
+        models, modesets = [], []
+        for i in range(stack.size):
+            aug = close_loops(ac, fc, axis, stack.model(i, template), {})
+            models.append(aug.model)
+            modesets.append(identify_augmented(ac, fc, axis, aug, bare_modes.modeset(i)))
+        closed = StackedModel.of(models)
+        out[axis] = (closed, ModeArrays.of(modesets, closed.states))
+    return out
+
+
+def _steady_states(fc: FlightCondition, closed: frozenset[str], metrics: dict[str, MetricArray]) -> None:
+    """A steady-state metric of an axis with loops: the bare airframe's when no loop acts in
+    that steady state, else not evaluated with the reason (``metrics.acting_loops``, the rule
+    `check` applies)."""
+    for name in list(metrics):
+        kind = STEADY.get(name)
+        if kind is None or kind[0] not in closed:
+            continue
+        acting = acting_loops(fc, kind)
+        if acting:
+            m = metrics[name]
+            metrics[name] = MetricArray(np.full(m.value.shape, np.nan), m.unit, steady_not_computed(kind[0], acting))
+
+
+_JOB: SweepJob | None = None
+
+
+def _init(job: SweepJob) -> None:
+    global _JOB
+    _JOB = job
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+
+def _work(index: np.ndarray) -> SweepResult:
+    assert _JOB is not None
+    return evaluate_block(_JOB, index)
+
+
+def _merge_findings(parts: list[RecordArrays]) -> RecordArrays:
+    reasons: list[str] = []
+    remapped = []
+    for p in parts:
+        for r in p.reasons:
+            if r not in reasons:
+                reasons.append(r)
+        lut = np.array([reasons.index(r) for r in p.reasons] + [-1], dtype=np.int32)
+        remapped.append(lut[p.reason])  # -1 indexes the trailing -1
+    cat = lambda k: np.concatenate([getattr(p, k) for p in parts])  # noqa: E731
+    return RecordArrays(cat("status"), cat("level"), cat("margin"), cat("value"), cat("case"),
+                        np.concatenate(remapped), reasons)
+
+
+def _merge(parts: list[SweepResult]) -> SweepResult:
+    flight = {k: np.concatenate([p.flight[k] for p in parts]) for k in parts[0].flight}
+    metrics = {}
+    for k, m in parts[0].metrics.items():
+        why = next((p.metrics[k].reason for p in parts if p.metrics[k].reason), "")
+        metrics[k] = MetricArray(np.concatenate([p.metrics[k].value for p in parts]), m.unit, why)
+    findings = {k: _merge_findings([p.findings[k] for p in parts]) for k in parts[0].findings}
+    return SweepResult(flight, metrics, findings)
+
+
+def run_sweep(job: SweepJob, workers: int = 1, progress: Callable[[int], Any] | None = None) -> SweepResult:
+    """Evaluate every grid point; ``progress(n)`` is called as blocks of n points finish."""
+    n = job.grid.size
+    blocks = [np.arange(i, min(i + BLOCK, n)) for i in range(0, n, BLOCK)]
+    parts: list[SweepResult] = []
+    if workers <= 1 or len(blocks) == 1:
+        for b in blocks:
+            parts.append(evaluate_block(job, b))
+            if progress:
+                progress(b.size)
+        return _merge(parts)
+    # Ctrl-C or a failed block terminates every worker at once (pool.py), queued blocks included
+    with worker_pool(workers, initializer=_init, initargs=(job,)) as pool:
+        for b, part in zip(blocks, pool.imap(_work, blocks)):
+            parts.append(part)
+            if progress:
+                progress(b.size)
+    return _merge(parts)
+
