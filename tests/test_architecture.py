@@ -127,3 +127,20 @@ def test_no_import_circle():
 def test_the_circle_finder_finds_circles():
     assert _circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
     assert _circles({"a": {"b"}, "b": set()}) == []
+
+
+def test_architecture_md_names_files_that_exist():
+    """ARCHITECTURE.md's map and walkthroughs name files: each must exist (a package's
+    paragraph names its modules by their short names)."""
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    text = (root / "ARCHITECTURE.md").read_text(encoding="utf-8")
+    missing = [p for p in re.findall(r"`((?:workbench|tests|requirements|aircraft_db)/[\w/.-]+\.(?:py|yaml))`", text)
+               if not (root / p).exists()]
+    for pkg, para in re.findall(r"^- \*\*`(\w+)/`\*\*(.*?)(?=^- |^#|\Z)", text, flags=re.M | re.S):
+        missing += [f"workbench/{pkg}/{m}" for m in re.findall(r"`(\w+\.py)`", para)
+                    if not (root / "workbench" / pkg / m).exists()]
+    assert len(re.findall(r"`workbench/[\w/]+\.py`", text)) >= 10
+    assert missing == []
