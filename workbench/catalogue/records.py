@@ -886,32 +886,53 @@ _TRIAL_SETS: tuple[dict[str, float], ...] = (
 _CATEGORY_PHASE = {"A": "CO", "B": "CR", "C": "PA"}
 
 
-def _trial_names(trial: dict[str, float], klass: str, category: str) -> dict[str, Any]:
-    names: dict[str, Any] = dict.fromkeys(DECLARED, trial["metric"])
-    names.update(
-        n_L=trial["n_L"], weight=trial["weight"], altitude=trial["altitude"], inf=math.inf,
-        aircraft_class=klass, category=category, phase=_CATEGORY_PHASE[category],
-    )  # fmt: skip
-    return names
-
-
 class _TrialError(ValueError):
     pass
 
 
-def _trial_value(ev: Formulas, expr: str) -> float | None:
-    """The formula's value at one trial point: None where it fails (a division by zero at an
-    edge is the grader's not-evaluated), refused where it gives no number or NaN."""
+def _trial_values(ev: Formulas, expr: str) -> list[float | None | _TrialError]:
+    """The formula's value at every point of ``ev``: None where it fails (a division by zero
+    at an edge is the grader's not-evaluated), or the refusal where it gives no number or NaN
+    (raised by the caller at that point, in the order the points are checked)."""
     ev.error[:] = -1  # each formula on its own
     value = ev.value(expr)
-    if ev.error[0] >= 0:
-        return None
-    kind = int(value.kind[0])
-    if kind != NUM:
-        raise _TrialError(f"formula {_short(expr)} gives {KIND_NAMES[kind]}, not a number")
-    if math.isnan(value.num[0]):
-        raise _TrialError(f"formula {_short(expr)} gives NaN")
-    return float(value.num[0])
+    out: list[float | None | _TrialError] = []
+    for i in range(ev.n):
+        kind = int(value.kind[i])
+        if ev.error[i] >= 0:
+            out.append(None)
+        elif kind != NUM:
+            out.append(_TrialError(f"formula {_short(expr)} gives {KIND_NAMES[kind]}, not a number"))
+        elif math.isnan(value.num[i]):
+            out.append(_TrialError(f"formula {_short(expr)} gives NaN"))
+        else:
+            out.append(float(value.num[i]))
+    return out
+
+
+def _trial_table(rec: Record, formulas: dict[str, ast.Expression]) -> dict[tuple[int, str], Any]:
+    """Every let and limit formula of ``rec`` at every trial point (index into
+    ``_trial_points``), evaluated over the trial sets of one class and category at once."""
+    table: dict[tuple[int, str], Any] = {}
+    nsets = len(_TRIAL_SETS)
+    for g, (klass, category) in enumerate((k, c) for k in CLASSES for c in ("A", "B", "C")):
+        cols = {key: np.array([t[key] for t in _TRIAL_SETS]) for key in _TRIAL_SETS[0]}
+        names: dict[str, Any] = dict.fromkeys(DECLARED, cols["metric"])
+        names.update(
+            n_L=cols["n_L"], weight=cols["weight"], altitude=cols["altitude"], inf=math.inf,
+            aircraft_class=klass, category=category, phase=_CATEGORY_PHASE[category],
+        )  # fmt: skip
+        ev = Formulas(names, nsets)
+        index = [t * len(CLASSES) * 3 + g for t in range(nsets)]  # the points' order: trial set outermost
+        for key, expr in rec.let.items():
+            vals = _trial_values(ev, expr)
+            for i, v in zip(index, vals):
+                table[(i, f"let:{key}")] = v
+            ev.names[key] = np.array([v if isinstance(v, float) else math.nan for v in vals])
+        for expr in formulas:
+            for i, v in zip(index, _trial_values(ev, expr)):
+                table[(i, expr)] = v
+    return table
 
 
 def _token_admits(token: str, klass: str) -> bool:
@@ -942,19 +963,25 @@ def _trial_checks(rec: Record, levels_doc: bool) -> None:
         points = [(t, k, c) for t in _TRIAL_SETS for k in CLASSES for c in ("A", "B", "C")]
     evaluated: dict[tuple[str, str], bool] = {("let", k): False for k in let_trees}
     evaluated.update({("limit", e): False for e in formulas})
-    for trial, klass, category in points:
-        ev = Formulas(_trial_names(trial, klass, category), 1)
+    table = _trial_table(rec, formulas) if len(points) > 1 else {}
+
+    def value_at(point: int, key: str) -> float | None:
+        v = table[(point, key)]
+        if isinstance(v, _TrialError):
+            raise v
+        return v
+
+    for point, (trial, klass, category) in enumerate(points):
         lets_ok = True
-        for key, expr in rec.let.items():
+        for key in rec.let:
             try:
-                v = _trial_value(ev, expr)
+                v = value_at(point, f"let:{key}")
             except _TrialError as exc:
                 raise _RecordError(rec.id, f"let.{key}", str(exc)) from None
             if v is None:
                 lets_ok = False
                 break
             evaluated[("let", key)] = True
-            ev.names[key] = v
         if not lets_ok:
             continue
         for i, case in cases:
@@ -973,7 +1000,7 @@ def _trial_checks(rec: Record, levels_doc: bool) -> None:
                         lim = getattr(c, b)
                         if isinstance(lim, str):
                             try:
-                                vals[b] = _trial_value(ev, lim)
+                                vals[b] = value_at(point, lim)
                             except _TrialError as exc:
                                 raise _RecordError(rec.id, f"{where}.{b}", str(exc)) from None
                             evaluated[("limit", lim)] = evaluated[("limit", lim)] or vals[b] is not None
