@@ -14,6 +14,7 @@ from __future__ import annotations
 import multiprocessing
 import signal
 import sys
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from multiprocessing.pool import Pool
@@ -46,10 +47,31 @@ def worker_pool(
     try:
         yield pool
     except BaseException:
-        pool.terminate()  # SIGTERM to every worker, then joined: none keeps rendering
+        _stop(pool)
         raise
     pool.close()
     pool.join()
+
+
+#: seconds to wait for ``Pool.terminate`` before the workers are killed (SIGKILL), then again
+#: before the parent gives up on the pool and leaves (its handler threads are daemons)
+STOP_WAIT = (20.0, 10.0)
+
+
+def _stop(pool: Pool) -> None:
+    """``pool.terminate()`` (SIGTERM to every worker, then joined: none keeps rendering),
+    bounded in time. It can block for good: it first takes the task queue's read lock, which a
+    worker blocked on the empty queue holds, or a worker can sit in C code that never returns
+    to the interpreter to see SIGTERM; an interrupted command must still end."""
+    workers = list(getattr(pool, "_pool", ()))  # the worker processes (a private attribute of Pool)
+    stopper = threading.Thread(target=pool.terminate, daemon=True)
+    stopper.start()
+    stopper.join(STOP_WAIT[0])
+    if stopper.is_alive():
+        for w in workers:
+            if w.exitcode is None:
+                w.kill()
+        stopper.join(STOP_WAIT[1])
 
 
 @contextmanager
