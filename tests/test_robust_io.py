@@ -106,6 +106,9 @@ def test_ctrl_c_during_report_all_leaves_complete_reports_or_none(tmp_path):
         text=True,
         env={**os.environ, "PYTHONPATH": str(ROOT)},
         cwd=tmp_path,
+        # Ctrl-C as a terminal sends it: a SIGINT disposition inherited from the test process
+        # (ignored there by something else in the suite) must not decide the outcome
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     end = time.monotonic() + 900
     while proc.poll() is None and not list(out.glob("*.pdf")) and time.monotonic() < end:
@@ -116,8 +119,14 @@ def test_ctrl_c_during_report_all_leaves_complete_reports_or_none(tmp_path):
     try:
         _out, err = proc.communicate(timeout=120)  # generous: the workers are terminated at once
     except subprocess.TimeoutExpired:
+        try:  # what the process did with signals, for the failure message
+            status = Path(f"/proc/{proc.pid}/status").read_text()
+            sig = " ".join(ln for ln in status.splitlines() if ln.startswith(("SigIgn", "SigCgt", "State")))
+        except OSError:
+            sig = "no /proc status"
         proc.kill()
-        raise AssertionError("report --all kept running after Ctrl-C") from None
+        _out, err = proc.communicate()
+        raise AssertionError(f"report --all kept running after Ctrl-C ({sig}); stderr: {err[-500:]}") from None
     assert proc.returncode == 130, err
     time.sleep(1.0)  # a worker that outlived its parent would still be writing
     names = sorted(p.name for p in out.iterdir())
