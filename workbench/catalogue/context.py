@@ -16,11 +16,11 @@ from workbench.catalogue.grading import Context, PointContext
 from workbench.dynamics.points import Points
 from workbench.metrics.performance import RHO0, equivalent_airspeed
 from workbench.metrics.registry import Metric
-from workbench.metrics.roll import speed_range, speed_range_tables
+from workbench.metrics.roll import speed_range, speed_ranges
 from workbench.metrics.values import MetricArray
 from workbench.modes.analysis import ConditionAnalysis
 
-__all__ = ["condition_context", "points_context", "speed_ranges"]
+__all__ = ["condition_context", "points_context"]
 
 
 def _condition_fields(ac: Aircraft, fc: FlightCondition) -> dict[str, Any]:
@@ -53,19 +53,6 @@ def condition_context(ca: ConditionAnalysis, metrics: dict[str, Metric]) -> Cont
     )
 
 
-def speed_ranges(klass: str, fc: FlightCondition, eas: np.ndarray) -> np.ndarray:
-    """:func:`workbench.metrics.roll.speed_range` of every equivalent airspeed (ft/s), "" where the
-    speeds it needs are missing or a speed falls in no range."""
-    out = np.full(eas.size, "", dtype="<U2")
-    tables = speed_range_tables(klass, fc.speeds)
-    if tables is None:
-        return out
-    for table in reversed(tables):  # Level 1 definitions last: they win where both apply
-        for name, lo, hi, closed in reversed(table):  # the first row that matches wins
-            out[((lo <= eas) & (eas < hi)) | (closed & (eas == hi))] = name
-    return out
-
-
 def points_context(
     ac: Aircraft, fc: FlightCondition, P: Points, metrics: dict[str, MetricArray], modes: dict, axes: frozenset[str]
 ) -> PointContext:
@@ -76,7 +63,7 @@ def points_context(
         metrics=metrics,
         altitude=P.altitude,
         weight=P.weight,
-        speed_range=speed_ranges(ac.klass, fc, P.V * np.sqrt(P.rho / RHO0)),
+        speed_range=speed_ranges(ac.klass, fc.speeds, P.V * np.sqrt(P.rho / RHO0)),
         modes=present,
         axes=axes,
         not_computed="not computed by the sweep",

@@ -50,7 +50,8 @@ from workbench.metrics.values import MetricArray
 
 __all__ = [
     "RollResponse", "roll_response", "roll_run", "RollRun", "time_to_bank", "first_crossing",
-    "nonlinear_cross_check", "BANK_ANGLES", "RUN_ANGLES", "DT", "T_MAX", "speed_range", "speed_range_tables",
+    "nonlinear_cross_check", "BANK_ANGLES", "RUN_ANGLES", "DT", "T_MAX", "speed_range",
+    "speed_ranges", "speed_range_tables",
     "Beyond", "beyond_run", "HORIZON", "expm_stack", "roll_metrics", "ROLL_ANGLES", "SWEPT_ROLL",
 ]
 
@@ -534,19 +535,24 @@ def speed_range_tables(klass: str, speeds) -> list[list[tuple[str, float, float,
     return [level1, level23]
 
 
-def speed_range(klass: str, V_eas: float, speeds) -> str | None:
-    """MIL-F-8785C speed range (3.3.4.1 Class IV, 3.3.4.2 Class III) of an equivalent airspeed.
+def speed_ranges(klass: str, speeds, eas: np.ndarray) -> np.ndarray:
+    """MIL-F-8785C speed range (3.3.4.1 Class IV, 3.3.4.2 Class III) of every equivalent
+    airspeed (ft/s): "" where the needed speeds are missing or a speed falls in no range.
 
     The Level 1 definitions (operational envelope, Vo_min/Vo_max) are used; a speed they
     leave in no range (they have gaps when Vo_min > Vmin) falls back to the Level 2 and 3
-    definitions (Vmin/Vmax). None when the needed speeds are missing.
-    """
+    definitions (Vmin/Vmax)."""
+    eas = np.atleast_1d(np.asarray(eas, dtype=float))
+    out = np.full(eas.size, "", dtype="<U2")
     tables = speed_range_tables(klass, speeds)
     if tables is None:
-        return None
-    v = V_eas
-    for table in tables:
-        for name, lo, hi, closed in table:
-            if lo <= v < hi or (closed and v == hi):
-                return name
-    return None
+        return out
+    for table in reversed(tables):  # Level 1 definitions last: they win where both apply
+        for name, lo, hi, closed in reversed(table):  # the first row that matches wins
+            out[((lo <= eas) & (eas < hi)) | (closed & (eas == hi))] = name
+    return out
+
+
+def speed_range(klass: str, V_eas: float, speeds) -> str | None:
+    """:func:`speed_ranges` of one equivalent airspeed; None when it has none."""
+    return str(speed_ranges(klass, speeds, np.array([V_eas]))[0]) or None
