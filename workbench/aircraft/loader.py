@@ -39,6 +39,7 @@ from workbench.aircraft.blocks import Controls, Engine, EngineOut, Limits, Nonli
 from workbench.aircraft.blocks import _q as _quantity  # the quantity validator every block uses
 from workbench.aircraft.command import Command, merge_command
 from workbench.aircraft.loops import Loop, check_targets
+from workbench.aircraft.pilot import PilotLoop, check_names
 from workbench.aircraft.state_space import StateSpace
 from workbench.aircraft.uncertainty import Uncertainty, block_validator
 from workbench.errors import InputError, InputWarning, one_line, quote
@@ -329,6 +330,7 @@ class _SharedBlocks(_Strict):
     speeds: Speeds | None = None
     limits: Limits | None = None
     sas: list[Loop] | None = None
+    pilot: list[PilotLoop] | None = None  # pilot-in-the-loop analyses (aircraft/pilot.py), never augmentation
     command: Command | None = None
     aeroelastic: Aeroelastic | None = None  # the panel model (workbench.aircraft.aeroelastic)
     # uncertain inputs of `workbench uncertainty` (workbench.aircraft.uncertainty)
@@ -340,6 +342,12 @@ class _SharedBlocks(_Strict):
     def _cascades(cls, v: list[Loop] | None) -> list[Loop] | None:
         if v:
             check_targets(v)
+        return v
+
+    @field_validator("pilot")
+    @classmethod
+    def _pilot_names(cls, v: list[PilotLoop] | None) -> list[PilotLoop] | None:
+        check_names(v)
         return v
 
 
@@ -536,6 +544,7 @@ class FlightCondition:
     speeds: Speeds | None = None
     limits: Limits | None = None
     sas: tuple[Loop, ...] | None = None  # feedback loops closed around the airframe (sas.py)
+    pilot: tuple[PilotLoop, ...] | None = None  # pilot loops, analysed only (dynamics/pilot.py)
     command: Command | None = None  # the pilot's command paths (command.py, dynamics/command_path.py)
     aeroelastic: PanelModel | None = None  # the panel model, internal units (aircraft/aeroelastic.py)
     uncertainty: Uncertainty | None = None  # the validated uncertainty block (aircraft/uncertainty.py)
@@ -1044,6 +1053,7 @@ def _resolve_condition(
         speeds=c.speeds,
         limits=c.limits,
         sas=tuple(c.sas) if c.sas else None,
+        pilot=tuple(c.pilot) if c.pilot else None,
         command=c.command,
         aeroelastic=c.aeroelastic.panel_model() if c.aeroelastic is not None else None,
         uncertainty=c.uncertainty,
