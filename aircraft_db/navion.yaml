@@ -44,6 +44,34 @@ conditions:
     weight: 2750 lbf
     inertia: &navion_inertia {axes: stability, Ixx: 1048 slug*ft^2, Iyy: 3000 slug*ft^2, Izz: 3530 slug*ft^2, Ixz: 0 slug*ft^2}   # Table X-A (T1 = T2)
     trim: {alpha: 0.6 deg, gamma: 0 deg}
+    # The pilot in the loop (Roskam Part II ch. 10, eqns 10.14-10.18, Fig 10.8): an analysis of
+    # the compensatory-tracking pilot Y_p = K_p e^(-tau s)(T_lead s + 1)/((T_lag s + 1)(T_N s + 1))
+    # closing theta on the elevator and phi on the ailerons; it never enters the graded modes.
+    # The pilot parameters are illustrative (the book's tau = 0.1 s), not data of this airplane.
+    # gain = -K_p of the book: theta/de < 0 so the pilot's gain is positive here; phi/da > 0.
+    pilot:
+      - name: pitch attitude
+        input: theta
+        surface: elevator
+        gain: 0.2 rad/rad
+        neuromuscular: 0.1 s
+        delay: 0.1 s
+        delay_model: pade1     # -(s - 20)/(s + 20), eqn 10.17
+        damping: 0.35
+      - name: bank angle, Pade 1
+        input: phi
+        surface: aileron
+        gain: -0.5 rad/rad
+        delay: 0.1 s
+        delay_model: pade1
+        damping: 0.35
+      - name: bank angle, Pade 2
+        input: phi
+        surface: aileron
+        gain: -0.5 rad/rad
+        delay: 0.1 s
+        delay_model: pade2     # Fig 10.8: first- against second-order Pade
+        damping: 0.35
     dimensional:
       axes: stability
       primed: false        # plain L, N; with Ixz = 0 they equal the primed ones

@@ -169,6 +169,22 @@ def exact_root(ds: DelayedSystem, K: float, s0: complex) -> complex:
     raise ValueError(f"the exact-delay root near {s0:.4g} did not converge")
 
 
+def _first_instability(ds: DelayedSystem, K: float) -> float | None:
+    """The smallest gain in the sign of ``K`` at which the exact-delay loop passes through -1:
+    the smallest 1/|G(jω)| over the frequencies where sign(K)·G(jω)e^(-jωτ) is real and
+    positive (a closed-loop root on the imaginary axis), None when there is none on
+    :data:`MARGIN_GRID`."""
+    w = MARGIN_GRID
+    sgn = math.copysign(1.0, K)
+
+    def L(x: float) -> complex:
+        return complex(sgn * ds.response(x)[0, 0])
+
+    h = sgn * ds.response(w)[0]
+    found = [1.0 / abs(L(x)) for x in crossings(lambda x: L(x).imag, h.imag, w, 0.0) if L(x).real > 0]
+    return sgn * min(found) if found else None
+
+
 def _upper(z: complex) -> complex:
     return z.conjugate() if z.imag < 0 else z
 
@@ -204,6 +220,7 @@ class PilotStudy:
     ranges: list[tuple[float, float]]  # gains with the dominant damping >= the target
     sweep: tuple[float, float]
     unstable_gain: float | None  # the smallest gain (from 0) making the Pade closed loop unstable
+    unstable_gain_exact: float | None  # the smallest gain whose exact-delay loop crosses -1 (:func:`_first_instability`)
     stable: bool
     gains: np.ndarray = field(repr=False)  # the locus: a subsample of the sweep
     locus: np.ndarray = field(repr=False)  # roots per gain (Pade model)
@@ -238,7 +255,9 @@ def study(
     exact = pilot.delay is not None and pilot.pade_order is None
     notes: list[str] = []
 
-    gains = np.linspace(0.0, SWEEP_FACTOR * K, N_SWEEP)
+    unstable_exact = _first_instability(ds, K)
+    span = SWEEP_FACTOR * abs(K) if unstable_exact is None else max(4.0 * abs(K), 1.5 * abs(unstable_exact))
+    gains = np.linspace(0.0, math.copysign(span, K), N_SWEEP)
     branch = follow(bl, gains, start)
 
     def nearest(k: float, guess: complex) -> complex:
@@ -268,7 +287,7 @@ def study(
         ranges.append((min(lo, hi), max(lo, hi)))
         i = j + 1
     if ok[-1]:
-        notes.append(f"the last damping range runs to the end of the sweep ({SWEEP_FACTOR:g} times the gain)")
+        notes.append(f"the last damping range runs to the end of the sweep ({float(gains[-1]):.4g} {pilot.gain_unit})")
 
     stable_on = [bool(np.max(bl.eigenvalues(float(k)).real) < 0) for k in gains]
     unstable_gain = None
@@ -288,11 +307,9 @@ def study(
     margins_pade = loop_margins(bl, K) if pilot.delay is not None else None
     margins_exact = exact_margins(ds, K)
     pick = np.unique(np.linspace(0, len(gains) - 1, locus_points).round().astype(int))
-    span = max(2.0 * abs(K), min(SWEEP_FACTOR * abs(K), 1.3 * abs(unstable_gain) if unstable_gain else 4.0 * abs(K)))
-    pick = pick[np.abs(gains[pick]) <= span + 1e-12 * abs(K)]
     locus = np.array([np.sort_complex(bl.eigenvalues(float(gains[p]))) for p in pick])
     return PilotStudy(
         pilot, order, np.sort_complex(roots), dominant, DOMINANT_MODE[pilot.input], margins_pade, margins_exact,
-        ranges, (0.0, float(gains[-1])), unstable_gain, bool(np.max(roots.real) < 0),
+        ranges, (0.0, float(gains[-1])), unstable_gain, unstable_exact, bool(np.max(roots.real) < 0),
         gains[pick], locus, dom[pick], tuple(notes),
     )

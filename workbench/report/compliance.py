@@ -29,6 +29,7 @@ from workbench.errors import WorkbenchError
 from workbench.files import write_atomic
 from workbench.metrics.registry import DECLARED, Metric
 from workbench.report import charts
+from workbench.report.pilot import pilot_view
 from workbench.report.typeset import num_text, quantity_text, unit_text
 
 __all__ = [
@@ -902,6 +903,7 @@ def build_view(
                 "roll_cross_check": (cond.get("roll_response") or {}).get("nonlinear"),
                 "side_by_side": _side_by_side(cond),
                 "engine_out_view": engine_out_view(cond),
+                "pilot_view": pilot_view(cond, png, with_charts),
                 "inputs": (inputs or {}).get(cond["id"], []),
             }
         )

@@ -143,6 +143,10 @@ def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None)
         out.update(_augmented(ca, findings, catalogue))
     if fc.aeroelastic is not None:
         out.update(_flexible(ca, cache))
+    if fc.pilot:  # the pilot in the loop: an analysis beside the airplane's modes (pilot_summary.py)
+        from workbench.results.pilot_summary import pilot_section
+
+        out["pilot"] = pilot_section(ca)
     return out
 
 
