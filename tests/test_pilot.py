@@ -22,7 +22,7 @@ from conftest import DB
 
 from workbench.aircraft.loader import parse_aircraft
 from workbench.aircraft.pilot import PilotLoop
-from workbench.dynamics import pilot as P
+from workbench.dynamics import pilot as pilot_loop
 from workbench.dynamics.linear_model import LinearModel
 from workbench.dynamics.sas import Loop, closed_loop_roots, element_tf, pade_tf
 from workbench.errors import InputError
@@ -60,7 +60,7 @@ def _tf_route(gain: float, delay: str | None, lead: bool) -> complex:
     """The same loop through the sas elements and the transfer-function roots (the route of
     tests/test_sas.py's VC-20 test): the fastest closed-loop complex root."""
     keys = {"delay": delay} if delay else {}
-    h = element_tf(Loop(name="p", input="theta", surface="elevator", gain=gain, **keys))
+    h = element_tf(Loop.model_validate({"name": "p", "input": "theta", "surface": "elevator", "gain": gain, **keys}))
     if lead:
         h = h * control.tf([0.1, 1.0], [1.0])
     L = -gain * h * BUSINESS_JET
@@ -83,7 +83,7 @@ def _tf_route(gain: float, delay: str | None, lead: bool) -> complex:
 )
 def test_vc20_pilot_closes_the_pitch_attitude_loop(gain, keys, chk):
     model, sp = _business_jet()
-    st = P.study(model, [], _pilot(gain, **keys), sp)
+    st = pilot_loop.study(model, [], _pilot(gain, **keys), sp)
     wn, zeta = _wn_zeta(st.dominant)
     if chk[0] is not None:
         assert round(wn, 2) == chk[0]
@@ -96,7 +96,7 @@ def test_vc20_pilot_closes_the_pitch_attitude_loop(gain, keys, chk):
 
 def test_vc20_fig_10_9_annotation_and_no_instability_without_delay():
     model, sp = _business_jet()
-    st = P.study(model, [], _pilot(0.10), sp)
+    st = pilot_loop.study(model, [], _pilot(0.10), sp)
     wn, zeta = _wn_zeta(st.dominant)
     # OCR'd "K_p = -0.10, w = 2.95 ?, zeta = 0.32 ?": seed-methods allows +-5 % on w, +-0.03 on zeta
     assert wn == pytest.approx(2.95, rel=0.05) and zeta == pytest.approx(0.32, abs=0.03)
@@ -104,14 +104,14 @@ def test_vc20_fig_10_9_annotation_and_no_instability_without_delay():
     assert st.unstable_gain is None and st.unstable_gain_exact is None
     assert st.margins_exact["gain_margin_db"] is None and st.margins_pade is None
     # the delay deteriorates the damping, the lead restores it (Figs 10.10, 10.11)
-    z_delay = _wn_zeta(P.study(model, [], _pilot(0.10, delay="0.1 s"), sp).dominant)[1]
-    z_lead = _wn_zeta(P.study(model, [], _pilot(0.10, delay="0.1 s", lead="0.1 s"), sp).dominant)[1]
+    z_delay = _wn_zeta(pilot_loop.study(model, [], _pilot(0.10, delay="0.1 s"), sp).dominant)[1]
+    z_lead = _wn_zeta(pilot_loop.study(model, [], _pilot(0.10, delay="0.1 s", lead="0.1 s"), sp).dominant)[1]
     assert z_delay < zeta and z_lead > z_delay
 
 
 def test_eqn_10_17_pade_of_the_pilot():
     p = _pilot(0.10, delay="0.1 s")
-    h = P.pilot_tf(p, 1)
+    h = pilot_loop.pilot_tf(p, 1)
     ref = -0.10 * (-(S - 20) / (S + 20))  # K_p = -0.10 times eqn 10.17
     assert np.allclose(h.num[0][0] / h.den[0][0][0], ref.num[0][0] / ref.den[0][0][0], rtol=1e-12)
     assert np.allclose(h.den[0][0] / h.den[0][0][0], ref.den[0][0] / ref.den[0][0][0], rtol=1e-12)
@@ -120,8 +120,8 @@ def test_eqn_10_17_pade_of_the_pilot():
 def test_damping_range_edges_and_the_unstable_gain():
     model, sp = _business_jet()
     p = _pilot(0.10, delay="0.1 s")
-    st = P.study(model, [], p, sp)
-    bl = P.pilot_plant(model, [], p, 1)
+    st = pilot_loop.study(model, [], p, sp)
+    bl = pilot_loop.pilot_plant(model, [], p, 1)
     (lo, hi), = st.ranges
     assert lo == 0.0  # the open-loop short period (zeta 0.353 [CHK VC-02]) is above the target 0.3
     # at the edge the followed root has the target damping, just inside above it, just outside below
@@ -138,13 +138,13 @@ def test_damping_range_edges_and_the_unstable_gain():
 
 def test_exact_delay_root_solves_the_characteristic_equation():
     model, sp = _business_jet()
-    exact = P.study(model, [], _pilot(0.10, delay="0.1 s", delay_model="exact"), sp)
+    exact = pilot_loop.study(model, [], _pilot(0.10, delay="0.1 s", delay_model="exact"), sp)
     s = exact.dominant
-    ds = P.exact_system(model, [], _pilot(0.10, delay="0.1 s"))
+    ds = pilot_loop.exact_system(model, [], _pilot(0.10, delay="0.1 s"))
     G = complex(ds.C[0] @ np.linalg.solve(s * np.eye(ds.A.shape[0]) - ds.A, ds.B[:, 0]) + ds.D[0, 0])
     assert abs(1.0 - 0.10 * G * np.exp(-s * 0.1)) < 1e-10
-    p1 = P.study(model, [], _pilot(0.10, delay="0.1 s"), sp).dominant
-    p2 = P.study(model, [], _pilot(0.10, delay="0.1 s", delay_model="pade2"), sp).dominant
+    p1 = pilot_loop.study(model, [], _pilot(0.10, delay="0.1 s"), sp).dominant
+    p2 = pilot_loop.study(model, [], _pilot(0.10, delay="0.1 s", delay_model="pade2"), sp).dominant
     assert abs(p2 - s) < abs(p1 - s)  # the second-order Pade is the closer one
     assert round(_wn_zeta(s)[1], 3) == 0.277  # the [CHK] value holds with the exact delay too
 
@@ -190,7 +190,7 @@ def test_bank_angle_loop_against_a_python_control_composition(navion, name, orde
     ac, fc, ca = navion
     p = next(p for p in fc.pilot if p.name == name)
     model = ca.models["lateral"]
-    st = P.study(model, [], p, complex(ca.modes["lateral"].modes["roll"].eigenvalues[0]))
+    st = pilot_loop.study(model, [], p, complex(ca.modes["lateral"].modes["roll"].eigenvalues[0]))
     ref = _composition(model, "phi", "aileron", p, order)
     _same_roots(st.roots, np.linalg.eigvals(np.asarray(ref.A)), 1e-9)
     # Fig 10.8: the first-order Pade misplaces the instability, the second-order one is near exact
@@ -217,9 +217,8 @@ def _brute_margins(model: LinearModel, p: PilotLoop, signal: str, surface: str) 
     gc = int(np.argmin(np.abs(np.log(mag))))
     pm = abs(float(np.remainder(ph[gc], 360.0)) - 180.0)
     pm_tol = abs(ph[gc + 1] - ph[gc - 1]) / 2 + 1e-9
-    k = np.flatnonzero(np.diff(np.sign(np.remainder(ph + 180.0, 360.0) - 180.0)) != 0)
-    k = [i for i in k if np.real(L[i]) < 0]
-    pc = min(k, key=lambda i: abs(np.log(mag[i])))
+    change = np.flatnonzero(np.diff(np.sign(np.remainder(ph + 180.0, 360.0) - 180.0)) != 0)
+    pc = min((i for i in change if np.real(L[i]) < 0), key=lambda i: abs(np.log(mag[i])))
     gm = -20.0 * math.log10(mag[pc])
     gm_tol = abs(20.0 * math.log10(mag[pc + 1] / mag[pc])) + 1e-9
     return {"pm": (pm, pm_tol), "wgc": (w[gc], dw), "gm": (gm, gm_tol), "wpc": (w[pc], dw)}
@@ -232,7 +231,7 @@ def test_exact_delay_margins_against_a_brute_force_sweep(navion, name, signal, s
     p = next(p for p in fc.pilot if p.name == name)
     axis = "lateral" if signal == "phi" else "longitudinal"
     model = ca.models[axis]
-    m = P.exact_margins(P.exact_system(model, [], p), p.gain)
+    m = pilot_loop.exact_margins(pilot_loop.exact_system(model, [], p), p.gain)
     ref = _brute_margins(model, p, signal, surface)
     assert m["phase_margin_deg"] == pytest.approx(ref["pm"][0], abs=ref["pm"][1])
     assert m["gain_crossover"] == pytest.approx(ref["wgc"][0], abs=ref["wgc"][1])

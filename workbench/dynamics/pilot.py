@@ -66,14 +66,15 @@ def as_loop(pilot: PilotLoop, order: int | None) -> Loop:
     """The pilot as a ``sas`` loop, the lead left out (:func:`pilot_plant` applies it): its
     lag, the neuromuscular lag as the loop's sensor lag, the delay as a Pade approximation of
     ``order`` (None: no delay)."""
-    keys: dict[str, object] = {}
+    keys: dict[str, object] = {"name": f"pilot: {pilot.name}", "input": pilot.input, "surface": pilot.surface,
+                               "gain": pilot.gain}
     if pilot.lag is not None:
         keys["lag"] = _seconds(pilot.lag)
     if pilot.neuromuscular is not None:
         keys["sensor"] = _seconds(pilot.neuromuscular)
     if pilot.delay is not None and order is not None:
         keys["delay"], keys["pade_order"] = _seconds(pilot.delay), order
-    return Loop(name=f"pilot: {pilot.name}", input=pilot.input, surface=pilot.surface, gain=pilot.gain, **keys)
+    return Loop.model_validate(keys)
 
 
 def pilot_plant(model: LinearModel, sas_loops: list[Loop], pilot: PilotLoop, order: int | None) -> BrokenLoop:
@@ -197,10 +198,13 @@ def follow(bl: BrokenLoop, gains: np.ndarray, start: complex) -> np.ndarray:
     """The closed-loop root followed from the open-loop root nearest ``start`` (gain 0) along
     ``gains`` (increasing in magnitude from 0): at each gain the root nearest the previous one,
     upper half plane."""
+    return _follow([bl.eigenvalues(float(K)) for K in gains], start)
+
+
+def _follow(eigenvalues: list[np.ndarray], start: complex) -> np.ndarray:
     prev = _upper(complex(start))
-    out = np.empty(len(gains), dtype=complex)
-    for i, K in enumerate(gains):
-        lam = bl.eigenvalues(float(K))
+    out = np.empty(len(eigenvalues), dtype=complex)
+    for i, lam in enumerate(eigenvalues):
         prev = _upper(complex(lam[int(np.argmin(np.abs(lam - prev)))]))
         out[i] = prev
     return out
@@ -220,7 +224,7 @@ class PilotStudy:
     ranges: list[tuple[float, float]]  # gains with the dominant damping >= the target
     sweep: tuple[float, float]
     unstable_gain: float | None  # the smallest gain (from 0) making the Pade closed loop unstable
-    unstable_gain_exact: float | None  # the smallest gain whose exact-delay loop crosses -1 (:func:`_first_instability`)
+    unstable_gain_exact: float | None  # the smallest gain whose exact-delay loop passes -1 (_first_instability)
     stable: bool
     gains: np.ndarray = field(repr=False)  # the locus: a subsample of the sweep
     locus: np.ndarray = field(repr=False)  # roots per gain (Pade model)
@@ -258,7 +262,8 @@ def study(
     unstable_exact = _first_instability(ds, K)
     span = SWEEP_FACTOR * abs(K) if unstable_exact is None else max(4.0 * abs(K), 1.5 * abs(unstable_exact))
     gains = np.linspace(0.0, math.copysign(span, K), N_SWEEP)
-    branch = follow(bl, gains, start)
+    eigs = [bl.eigenvalues(float(k)) for k in gains]
+    branch = _follow(eigs, start)
 
     def nearest(k: float, guess: complex) -> complex:
         lam = bl.eigenvalues(k)
@@ -289,11 +294,13 @@ def study(
     if ok[-1]:
         notes.append(f"the last damping range runs to the end of the sweep ({float(gains[-1]):.4g} {pilot.gain_unit})")
 
-    stable_on = [bool(np.max(bl.eigenvalues(float(k)).real) < 0) for k in gains]
+    stable_on = [bool(np.max(lam.real) < 0) for lam in eigs]
     unstable_gain = None
     for a in range(1, len(gains)):
         if stable_on[a - 1] and not stable_on[a]:
-            unstable_gain = _edge(lambda k: -float(np.max(bl.eigenvalues(k).real)), float(gains[a - 1]), float(gains[a]))
+            unstable_gain = _edge(
+                lambda k: -float(np.max(bl.eigenvalues(k).real)), float(gains[a - 1]), float(gains[a])
+            )
             break
 
     roots = bl.eigenvalues(K)
@@ -307,7 +314,7 @@ def study(
     margins_pade = loop_margins(bl, K) if pilot.delay is not None else None
     margins_exact = exact_margins(ds, K)
     pick = np.unique(np.linspace(0, len(gains) - 1, locus_points).round().astype(int))
-    locus = np.array([np.sort_complex(bl.eigenvalues(float(gains[p]))) for p in pick])
+    locus = np.array([np.sort_complex(eigs[p]) for p in pick])
     return PilotStudy(
         pilot, order, np.sort_complex(roots), dominant, DOMINANT_MODE[pilot.input], margins_pade, margins_exact,
         ranges, (0.0, float(gains[-1])), unstable_gain, unstable_exact, bool(np.max(roots.real) < 0),

@@ -56,7 +56,8 @@ def _readers(path: str) -> tuple[str, ...] | None:
     block = max((b for b in _BLOCK_READERS if path == b or path.startswith(b + ".")), key=len, default=None)
     if block is None:
         head = path.split(".", 1)[0]
-        # the uncertainty block describes other runs' inputs, the pilot block analyses only: no value of this one rests on them
+        # the uncertainty block describes other runs' inputs and the pilot block is an analysis
+        # only: no value of this one rests on them
         return () if head in ("controls", "engines", "engine_out", "speeds", "limits", "uncertainty", "pilot") else None
     return _BLOCK_READERS[block]
 

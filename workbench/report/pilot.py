@@ -8,10 +8,10 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from workbench.report import charts  # first: it selects the Agg backend and the report's rcParams
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
-import matplotlib.pyplot as plt  # noqa: E402  (isort: after the backend is chosen)
-from matplotlib.figure import Figure  # noqa: E402
+from workbench.report import charts  # the Agg backend and the report's rcParams (set on import)
 
 __all__ = ["pilot_view", "pilot_locus_chart"]
 
@@ -31,10 +31,12 @@ def pilot_locus_chart(p: dict[str, Any], title: str) -> Figure:
     gains, roots, branch = loc["gain"]["value"], loc["roots"]["value"], loc["dominant"]["value"]
     ranges = p["gain_ranges"]["value"]
     dom = p["dominant_root"]["value"]
-    r = 1.4 * max([abs(complex(*z)) for z in branch if abs(complex(*z)) <= 3.0 * abs(complex(*dom))] + [abs(complex(*dom)), 0.5])
+    near = abs(complex(*dom))
+    r = 1.4 * max([abs(complex(*z)) for z in branch if abs(complex(*z)) <= 3.0 * near] + [near, 0.5])
     for row in roots:
         ax.plot([z[0] for z in row], [z[1] for z in row], ls="none", marker=".", markersize=2.5, color="#888", zorder=1)
-    for inside, colour, label in ((True, IN_RANGE, "dominant root, ζ ≥ target"), (False, OUT_RANGE, "dominant root, ζ < target")):
+    for inside, colour, label in ((True, IN_RANGE, "dominant root, ζ ≥ target"),
+                                  (False, OUT_RANGE, "dominant root, ζ < target")):
         pts = [(z, g) for z, g in zip(branch, gains) if _inside(g, ranges) == inside]
         ax.plot([z[0] for z, _ in pts], [z[1] for z, _ in pts], ls="none", marker=".", markersize=4, color=colour,
                 zorder=3, label=label)

@@ -139,7 +139,8 @@ def pilot_section(ca: ConditionAnalysis) -> list[dict[str, Any]]:
         mode = DOMINANT_MODE[p.input]
         start = _start(ca, p.axis, mode)
         if start is None:
-            out.append(_not_evaluated(p, f"no {mode.replace('_', ' ')} root identified to follow the dominant root from"))
+            reason = f"no {mode.replace('_', ' ')} root identified to follow the dominant root from"
+            out.append(_not_evaluated(p, reason))
             continue
         sas = [lp for lp in fc.sas or () if lp.axis == p.axis]
         try:
