@@ -298,6 +298,10 @@ def test_the_pilot_block_changes_no_finding_and_is_deterministic(navion):
     for entry in with_pilot["pilot"]:  # every number carries its unit
         for key in ("gain", "book_gain", "wn", "zeta", "roots", "gain_ranges", "unstable_gain", "unstable_gain_exact"):
             assert set(entry[key]) == {"value", "unit"}
+        for key in ("num", "den"):
+            assert set(entry["transfer_function"][key]) == {"value", "unit"}
+        for m in (entry["margins_pade"], entry["margins_exact"]):
+            assert all(set(m[k]) == {"value", "unit"} for k in ("gain_margin", "phase_margin", "critical_gain"))
 
 
 # --------------------------------------------------------------------------- bad input
@@ -312,6 +316,7 @@ def test_the_pilot_block_changes_no_finding_and_is_deterministic(navion):
         ({"gain": 0}, r"key 'pilot.0'.*zero gain"),
         ({"gain": "0.2 ft"}, r"key 'pilot.0'.*gain"),
         ({"delay": "-0.1 s"}, r"key 'pilot.0.delay'"),
+        ({"delay": "1e-9 s"}, r"key 'pilot.0'.*delay.*shorter than 0.001 s"),
         ({"neuromuscle": "0.1 s"}, r"key 'pilot.0.neuromuscle': unknown key"),
         ({"input": "beta"}, r"key 'pilot.0.input'"),
     ],

@@ -38,12 +38,16 @@ from workbench.aircraft.blocks import PosTime, _q
 from workbench.aircraft.loops import GAIN_UNITS, INPUT_AXIS, MAX_GAIN, MAX_TIME_CONSTANT, SURFACE_AXIS
 from workbench.units import UnitParseError, to_internal
 
-__all__ = ["PilotLoop", "PILOT_INPUTS", "PILOT_SURFACES", "DELAY_MODELS", "check_names"]
+__all__ = ["PilotLoop", "PILOT_INPUTS", "PILOT_SURFACES", "DELAY_MODELS", "MIN_TIME_CONSTANT", "check_names"]
 
 PILOT_INPUTS = ("theta", "phi", "q", "p")
 PILOT_SURFACES = ("elevator", "aileron")
 #: the delay model of the closed-loop roots: Pade order, or None for the exact delay
 DELAY_MODELS = {"pade1": 1, "pade2": 2, "exact": None}
+
+#: pilot time constants (lead, lag, T_N, delay) shorter than this, s: no pilot acts that fast, and a
+#: Pade delay of a nanosecond has poles at 1e9 1/s that no eigenvalue solver places
+MIN_TIME_CONSTANT = 1e-3
 
 Damping = Annotated[float, _q("dimensionless")]
 
@@ -98,6 +102,8 @@ class PilotLoop(BaseModel):
             value = getattr(self, key)
             if value is not None and value > MAX_TIME_CONSTANT:
                 raise ValueError(f"{key}: {value:.4g} s is longer than {MAX_TIME_CONSTANT:g} s")
+            if value is not None and value < MIN_TIME_CONSTANT:
+                raise ValueError(f"{key}: {value:.4g} s is shorter than {MIN_TIME_CONSTANT:g} s: no pilot is that fast")
         if self.delay_model != "pade1" and self.delay is None:
             raise ValueError(f"delay_model: {self.delay_model!r} needs a `delay:` (the pilot's reaction time)")
         return self

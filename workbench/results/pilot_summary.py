@@ -56,10 +56,9 @@ def _definition(p: PilotLoop) -> dict[str, Any]:
 def _tf(p: PilotLoop, order: int | None) -> dict[str, Any]:
     h = pilot_tf(p, order if p.delay is not None else None)
     return {
-        "num": [float(x) for x in h.num[0][0]],
-        "den": [float(x) for x in h.den[0][0]],
-        "unit": f"{p.gain_unit}, s in 1/s",
-        "note": "Y_p(s) in the book's sign (K_p = -gain), descending powers of s"
+        "num": _q([float(x) for x in h.num[0][0]], f"{p.gain_unit} (coefficients of descending powers of s in 1/s)"),
+        "den": _q([float(x) for x in h.den[0][0]], "dimensionless (coefficients of descending powers of s in 1/s)"),
+        "note": "Y_p(s) in the book's sign (K_p = -gain)"
         + (f"; the delay as its Padé approximation of order {order}" if p.delay is not None else ""),
     }
 
@@ -146,7 +145,7 @@ def pilot_section(ca: ConditionAnalysis) -> list[dict[str, Any]]:
         try:
             with np.errstate(all="ignore"):
                 st = study(model, sas, p, start)
-        except (ValueError, np.linalg.LinAlgError) as exc:
+        except (ValueError, ZeroDivisionError, OverflowError, np.linalg.LinAlgError) as exc:
             out.append(_not_evaluated(p, f"the pilot loop cannot be closed: {exc}"))
             continue
         out.append({**_definition(p), **_study_dict(st), "sas_inside": [lp.name for lp in sas]})
