@@ -286,9 +286,14 @@ def test_sas_loops_are_closed_inside_the_pilot_loop():
         {k: m.eigenvalues for k, m in ca0.modes["longitudinal"].modes.items()}
 
 
-def test_the_pilot_block_changes_no_finding_and_is_deterministic(navion):
+@pytest.fixture(scope="module")
+def navion_results(navion):
+    return condition_results(navion[2])
+
+
+def test_the_pilot_block_changes_no_finding_and_is_deterministic(navion, navion_results):
     ac, fc, ca = navion
-    with_pilot = condition_results(ca)
+    with_pilot = navion_results
     bare_fc = dataclasses.replace(fc, pilot=None)
     without = condition_results(analyse_condition(ac, bare_fc))
     assert {k: v for k, v in with_pilot.items() if k != "pilot"} == without
@@ -344,3 +349,20 @@ def test_duplicate_names_and_aircraft_level_block_replaced_by_the_condition():
     ac = _parse(data)
     assert [p.name for p in ac.conditions[0].pilot] != ["aircraft-level pitch"]  # the condition's list wins
     assert [p.name for p in ac.conditions[1].pilot] == ["aircraft-level pitch"]  # inherited
+
+
+def test_report_part_and_input_appendix(navion, navion_results):
+    from workbench.report.compliance import _env
+    from workbench.report.inputs import input_tables
+    from workbench.report.pilot import pilot_view
+
+    view = pilot_view(navion_results)
+    assert [v["name"] for v in view] == ["pitch attitude", "bank angle, Pade 1", "bank angle, Pade 2"]
+    html = _env().get_template("pilot.html.j2").render(c={"pilot_view": view}, print_mode=False)
+    assert "Pilot in the loop" in html and html.count('id="target-damping') == 2 * len(view)
+    pitch = navion_results["pilot"][0]
+    lo, hi = pitch["gain_ranges"]["value"][0]
+    assert f"0 to {hi:.4g} rad/rad" in html  # the range printed is the document's
+    assert "K_p = -0.2" in html and "exact: 20.5 dB at 4.45 rad/s" in html
+    rows = [r for t in input_tables(navion[0])["nominal"] for r in t["rows"] if str(r[0]).startswith("pilot loop")]
+    assert len(rows) == 3 and "gain 0.2 rad/rad" in rows[0][3] and "delay 0.1 s" in rows[0][3]

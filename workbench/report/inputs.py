@@ -310,6 +310,11 @@ def _controls(ac: Aircraft, i: int, fc: FlightCondition) -> dict[str, Any] | Non
         data = lp.model_dump(exclude_none=True) if hasattr(lp, "model_dump") else vars(lp)
         text = ", ".join(f"{k} {num_text(v) if isinstance(v, float) else v}" for k, v in data.items() if k != "name")
         rows.append([f"loop {getattr(lp, 'name', '')}", "", "–", text])
+    for pl in fc.pilot or ():  # the pilot in the loop (an analysis; internal units: s, rad per input unit)
+        units = {"gain": pl.gain_unit, "lead": "s", "lag": "s", "neuromuscular": "s", "delay": "s"}
+        text = ", ".join(f"{k} {num_text(v) if isinstance(v, float) else v}" + (f" {units[k]}" if k in units else "")
+                         for k, v in pl.model_dump(exclude_none=True).items() if k != "name")
+        rows.append([f"pilot loop {pl.name}", "", "–", text])
     rows = [r[:3] + [r[3] if r[3] != ac.source else ""] for r in rows]
     if not rows:
         return None

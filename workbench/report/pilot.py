@@ -44,7 +44,7 @@ def pilot_locus_chart(p: dict[str, Any], title: str) -> Figure:
     t = math.acos(zt)
     for sgn in (1, -1):
         ax.plot([0, -3 * r * math.cos(t)], [0, sgn * 3 * r * math.sin(t)], ls="--", lw=0.8, color="#8e44ad", zorder=2,
-                gid="target-damping", label=f"ζ = {zt:g}" if sgn > 0 else None)
+                gid=f"target-damping-{sgn:+d}", label=f"ζ = {zt:g}" if sgn > 0 else None)
     nominal = p["roots"]["value"]
     ax.plot([z[0] for z in nominal], [z[1] for z in nominal], ls="none", marker="x", color=NOMINAL, markersize=8,
             mew=2, zorder=4, label=f"pilot gain {p['gain']['value']:.4g} {p['gain']['unit']}")
