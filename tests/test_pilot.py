@@ -75,6 +75,7 @@ def _tf_route(gain: float, delay: str | None, lead: bool) -> complex:
     "gain,keys,chk",
     [
         (0.10, {}, (3.09, 0.305)),  # (10.16) pure gain K_p = -0.10: [CHK] wn 3.09, zeta 0.305
+        (0.05, {}, (2.96, 0.327)),  # [CHK] "wn = 2.96, zeta = 0.327 occurs at K_p ~ -0.05"
         (0.10, {"delay": "0.1 s"}, (3.06, 0.277)),  # (10.17) Pade delay: [CHK] 3.06, 0.277
         (0.20, {"delay": "0.1 s"}, (None, 0.218)),  # K_p = -0.2: [CHK] zeta 0.218
         (0.10, {"delay": "0.1 s", "lead": "0.1 s"}, (None, 0.305)),  # (10.18) lead + delay: [CHK] 0.305
