@@ -28,16 +28,40 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, WithJsonSchema, field_validator, model_validator
 
 from workbench.aircraft.plausibility import MACH_MAX
 from workbench.errors import quote
-from workbench.units import BARE_NUMBERS, UnitParseError, to_internal
+from workbench.units import BARE_NUMBERS, MAX_QUANTITY_TEXT, UnitParseError, to_internal
 
 __all__ = [
     "NonlinearRoll", "Controls", "Throttle", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits",
-    "merge",
+    "merge", "quantity_json_schema",
 ]
+
+
+#: a quantity as written: a number, then optionally a pint unit ("12.5 ft", "-3 deg/s",
+#: "0.63 rad/(rad/s)", "2e3 lbf*ft^2"); pint parses it, this only describes its shape
+QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\s+\S.*|[^\s\d.+-].*)?$"
+
+
+def quantity_json_schema(default: str, *, positive: bool = False, nonnegative: bool = False,
+                         fixed_unit: bool = False) -> dict[str, Any]:
+    """The JSON Schema of a quantity key's *input* (a number or a number-with-unit string):
+    what an editor validates and completes; the unit itself is pint's to judge."""
+    sign = " (positive)" if positive else " (not negative)" if nonnegative else ""
+    plain = (
+        f"a plain number is in {default}" if fixed_unit
+        else f"a plain number is in {default} only under `default_units: us-customary`"
+    )
+    return {
+        "anyOf": [
+            {"type": "number"},
+            {"type": "string", "pattern": QUANTITY_PATTERN, "maxLength": MAX_QUANTITY_TEXT},
+        ],
+        "description": f"a quantity{sign}: a number with a pint unit, e.g. '1 {default}'; {plain}",
+        "x-default-unit": default,
+    }
 
 
 def _q(
@@ -49,7 +73,8 @@ def _q(
     fixed_unit: bool = False,
 ):
     """The validator of a quantity key. ``fixed_unit``: the contract fixes the unit of a plain
-    number (derivatives, gains), so it is accepted whatever the file declares."""
+    number (derivatives, gains), so it is accepted whatever the file declares. Its JSON
+    Schema is the input's (:func:`quantity_json_schema`), not the float it becomes."""
 
     def parse(raw: Any) -> float:
         token = BARE_NUMBERS.set(True) if fixed_unit else None
@@ -66,7 +91,8 @@ def _q(
             raise ValueError(f"must not be negative, got {quote(raw)}")
         return v
 
-    return BeforeValidator(parse)
+    schema = quantity_json_schema(default, positive=positive, nonnegative=nonnegative, fixed_unit=fixed_unit)
+    return BeforeValidator(parse, json_schema_input_type=Annotated[Any, WithJsonSchema(schema)])
 
 
 PosAngle = Annotated[float, _q("deg", "rad", positive=True)]

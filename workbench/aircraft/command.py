@@ -37,9 +37,9 @@ from __future__ import annotations
 
 from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, WithJsonSchema, model_validator
 
-from workbench.aircraft.blocks import _q
+from workbench.aircraft.blocks import _q, quantity_json_schema
 from workbench.aircraft.loops import (
     GAIN_UNITS,
     INPUT_AXIS,
@@ -47,6 +47,7 @@ from workbench.aircraft.loops import (
     MAX_TIME_CONSTANT,
     Element,
     Elements,
+    SecondOrder,
     relative_degree,
 )
 from workbench.errors import quote
@@ -131,7 +132,9 @@ def _actuator_form(raw: Any) -> Any:
     return raw
 
 
-Actuator = Annotated[Elements, BeforeValidator(_actuator_form)]
+# the schema of the input: a first-order bandwidth (number or quantity), {wn, zeta}, or elements
+_ACTUATOR_INPUT = Annotated[Any, WithJsonSchema(quantity_json_schema("1/s", positive=True))] | SecondOrder | Elements
+Actuator = Annotated[Elements, BeforeValidator(_actuator_form, json_schema_input_type=_ACTUATOR_INPUT)]
 
 
 class CommandAxis(_Strict):

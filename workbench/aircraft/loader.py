@@ -28,6 +28,7 @@ from pydantic import (
     ConfigDict,
     Field,
     ValidationError,
+    WithJsonSchema,
     create_model,
     field_validator,
     model_validator,
@@ -37,6 +38,7 @@ from workbench.aircraft import atmosphere, plausibility
 from workbench.aircraft.aeroelastic import Aeroelastic, KeyedValueError, PanelModel
 from workbench.aircraft.blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from workbench.aircraft.blocks import _q as _quantity  # the quantity validator every block uses
+from workbench.aircraft.blocks import quantity_json_schema
 from workbench.aircraft.command import Command, merge_command
 from workbench.aircraft.loops import Loop, check_targets
 from workbench.aircraft.state_space import StateSpace
@@ -206,12 +208,20 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
 
 
+_SIDE_FORCE_SCHEMA = quantity_json_schema("ft/s**2", fixed_unit=True)
+_SIDE_FORCE_SCHEMA["description"] += "; or 1/s per rad (CR-2144's starred Y*, per V)"
+_SIDE_FORCE_INPUT = Annotated[Any, WithJsonSchema(_SIDE_FORCE_SCHEMA)] | None
+
+
 def _derivative_model(name: str, spec: dict[str, tuple[str, str, str]], extra: dict[str, Any]):
     fields: dict[str, Any] = dict(extra)
     for key, (unit, _axis, _kind) in spec.items():
         if key in _STARRED_SIDE_FORCE and name == "Dimensional":
             # two accepted units; checked here, converted once V is known
-            fields[key] = (Annotated[Any, BeforeValidator(_check_side_force)], None)
+            fields[key] = (
+                Annotated[Any, BeforeValidator(_check_side_force, json_schema_input_type=_SIDE_FORCE_INPUT)],
+                None,
+            )
         else:
             # the contract fixes every derivative's unit: a plain number is always accepted
             fields[key] = (Annotated[float | None, _quantity(unit, fixed_unit=True)], None)

@@ -237,7 +237,11 @@ def _element_list(raw: Any) -> Any:
 
 
 #: elements in series: one mapping or a list of them
-Elements = Annotated[tuple[Element, ...], BeforeValidator(_element_list)]
+# the schema of the input: one element, a bare {num, den} compensator, or a list of them
+Elements = Annotated[
+    tuple[Element, ...],
+    BeforeValidator(_element_list, json_schema_input_type=Element | Compensator | list[Element | Compensator]),
+]
 
 
 def series(elements: tuple[Element, ...] | None) -> tuple[np.ndarray, np.ndarray]:

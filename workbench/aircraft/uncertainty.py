@@ -52,9 +52,9 @@ import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict
+from pydantic import BaseModel, BeforeValidator, ConfigDict, WithJsonSchema
 
 from workbench.aircraft.aeroelastic import KeyedValueError
 from workbench.errors import quote
@@ -374,5 +374,32 @@ def block_validator(
     def parse(raw: Any) -> Uncertainty | None:
         return parse_block(raw, aero_keys, dimensional_keys)
 
-    return BeforeValidator(parse)
+    return BeforeValidator(parse, json_schema_input_type=Annotated[Any, WithJsonSchema(BLOCK_JSON_SCHEMA)])
+
+
+#: the JSON Schema of the block as written (NAME: DIST, ``correlation``); the names and the
+#: arguments are this module's to check (the schema gives their shape)
+BLOCK_JSON_SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "description": "uncertain inputs: NAME (aero.<key>, dimensional.<key>, inertia.<I>, weight, cg, speed, "
+    "controls.<surface>.<travel>, engines.<id>.thrust): DIST, uniform(LOW, HIGH), normal(MEAN, SIGMA) or "
+    "triangular(LOW, MODE, HIGH), '=' prefix for values instead of deviations; null removes an aircraft entry",
+    "properties": {
+        "correlation": {
+            "type": "object",
+            "properties": {
+                "names": {"type": "array", "items": {"type": "string"}, "minItems": 2},
+                "matrix": {"type": "array", "items": {"type": "array", "items": {"type": "number"}}},
+            },
+            "required": ["names", "matrix"],
+            "additionalProperties": False,
+        },
+    },
+    "additionalProperties": {
+        "anyOf": [
+            {"type": "string", "pattern": r"^\s*=?\s*(uniform|normal|triangular)\s*\(.*\)\s*$"},
+            {"type": "null"},
+        ],
+    },
+}
 
