@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Douglas A-4D Skyhawk, flight condition 1 (sea level, M 0.4), clean flexible airplane.
 # Every number: Teper, "Aircraft Stability and Control Data", NASA CR-96008 (STI TR-176-1),
 # April 1969, Section III, Tables III-A to III-C (NTRS 19690022405).

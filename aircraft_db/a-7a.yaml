@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # LTV A-7A Corsair II, flight condition 1 (sea level, M 0.25), clean flexible airplane.
 # Every number: Teper, "Aircraft Stability and Control Data", NASA CR-96008 (STI TR-176-1),
 # April 1969, Section II, Tables II-A to II-C (NTRS 19690022405).

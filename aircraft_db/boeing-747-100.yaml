@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Boeing 747-100, NASA CR-2144 Section IX, flight conditions 1 to 10.
 # Every number: Heffley & Jewell, "Aircraft Handling Qualities Data", NASA CR-2144
 # (STI TR-1004-1), December 1972, Section IX (NTRS 19730003312).

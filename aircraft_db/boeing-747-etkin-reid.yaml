@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Boeing 747 at 40,000 ft, M 0.8 (the same flight condition as NASA CR-2144 Section IX FC9),
 # from Etkin & Reid, "Dynamics of Flight: Stability and Control", 3rd ed. (Wiley, 1996),
 # the 747 example data (stability axes, SI). Copyrighted textbook: the numbers (facts) only.

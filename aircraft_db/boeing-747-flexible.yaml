@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # The flexible airplane, embedded example (issue 17): Roskam's Boeing 747-200 ("Airplane J")
 # cruise at 20,000 ft, M 0.65 (the cruise-low condition of boeing-747-roskam.yaml, numbers
 # unchanged; see that file for the sources), graded as the ELASTIC airplane: its rigid

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Boeing 747-200 ("Airplane J"), Roskam, "Airplane Flight Dynamics and Automatic Flight Controls",
 # Part I, Appendix B (copyrighted textbook: the numbers only). Three conditions: approach,
 # cruise low, cruise high. Non-dimensional, stability axes, per rad; rate derivatives per

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # A documented yaw-damper example: the Etkin & Reid Boeing 747 at 40,000 ft, M 0.8 (the
 # airframe of boeing-747-etkin-reid.yaml, numbers unchanged; see that file for the sources and
 # the derivative conversion) with a yaw-rate-to-rudder loop closed around it.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Cessna 310, a light twin: Roskam, "Airplane Flight Dynamics and Automatic Flight Controls",
 # Part I, Appendix B (pp. 487-489), as transcribed independently by
 #   U: FGDATA/fgdata Aircraft-uiuc/Cessna310/aircraft.dat and models/cessna310/linear.html

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # McDonnell F-4C Phantom II, power approach.
 # Every number: Heffley & Jewell, "Aircraft Handling Qualities Data", NASA CR-2144 (STI TR-1004-1),
 # December 1972, Section IV: Figure IV-1 (printed p.63: configuration, weight, body-axis inertias)

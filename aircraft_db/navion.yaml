@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # North American / Ryan Navion, nominal condition (sea level, M 0.158).
 # Every number: Teper, "Aircraft Stability and Control Data", NASA CR-96008 (STI TR-176-1),
 # April 1969, Section X, Tables X-A to X-E (NTRS 19690022405).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Calspan NT-33A, flight condition 1 (power approach), with a pitch-rate command fly-by-wire
 # system: an embedded example of the `command` block (README "The pilot's command path").
 #

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Calspan NT-33A variable-stability airplane, flight condition 1 (power approach).
 # Every number: Heffley & Jewell, "Aircraft Handling Qualities Data", NASA CR-2144
 # (STI TR-1004-1), December 1972, Section II (NTRS 19730003312); transcription

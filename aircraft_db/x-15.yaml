@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # North American X-15, M 2.0 at 60,000 ft.
 # Every number: Heffley & Jewell, "Aircraft Handling Qualities Data", NASA CR-2144 (STI TR-1004-1),
 # December 1972, X-15 section (NTRS 19730003312): condition and mass data, longitudinal

@@ -26,6 +26,8 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, WithJsonSchema
 
+from workbench.units import MAX_QUANTITY_TEXT
+
 __all__ = [
     "DIALECT",
     "ID_BASE",
@@ -37,6 +39,8 @@ __all__ = [
     "document_schema",
     "dumps_schema",
     "first_problems",
+    "QUANTITY_PATTERN",
+    "quantity_json_schema",
 ]
 
 DIALECT = "https://json-schema.org/draft/2020-12/schema"
@@ -76,6 +80,53 @@ class QuantitySeries(Closed):
 
     value: list[Number | None]
     unit: str | None
+
+
+#: a quantity as written: a number, then optionally a pint unit ("12.5 ft", "-3 deg/s",
+#: "0.63 rad/(rad/s)", "-0.00582 1/s"); pint parses it, this only describes its shape
+QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\s+\S.*|[^\s\d.+-].*)?$"
+
+#: the shared definition a quantity key refers to (added to the schemas that use it)
+_QUANTITY_DEF = "quantity"
+_QUANTITY: dict[str, Any] = {
+    "anyOf": [
+        {"type": "number"},
+        {"type": "string", "pattern": QUANTITY_PATTERN, "maxLength": MAX_QUANTITY_TEXT},
+    ],
+    "description": "a number, or a number with a pint unit ('12 ft', '-3 deg/s')",
+}
+
+
+_MARK = "x-quantity"
+
+
+def _refer_quantities(node: Any) -> Any:
+    if isinstance(node, list):
+        return [_refer_quantities(x) for x in node]
+    if not isinstance(node, dict):
+        return node
+    if node.get(_MARK):
+        return {"$ref": f"#/$defs/{_QUANTITY_DEF}", **{k: v for k, v in node.items() if k != _MARK}}
+    return {k: _refer_quantities(v) for k, v in node.items()}
+
+
+def quantity_json_schema(default: str, *, positive: bool = False, nonnegative: bool = False,
+                         fixed_unit: bool = False) -> dict[str, Any]:
+    """The JSON Schema of a quantity key's *input* in an aircraft file (a number or a
+    number-with-unit string): what an editor validates and completes; the unit itself is
+    pint's to judge (the loader's ``_q`` validators)."""
+    sign = " (positive)" if positive else " (not negative)" if nonnegative else ""
+    plain = (
+        f"a plain number is in {default}" if fixed_unit
+        else f"a plain number is in {default} only under `default_units: us-customary`"
+    )
+    # a marker, replaced by a reference to the shared definition once pydantic is done (it
+    # refuses references to definitions it did not make)
+    return {
+        _MARK: True,
+        "description": f"a quantity{sign} in any unit of {default}'s dimension, e.g. '1 {default}'; {plain}",
+        "x-default-unit": default,
+    }
 
 
 def _wrapped(schema: dict[str, Any]) -> dict[str, Any]:
@@ -120,6 +171,9 @@ def document_schema(
     body = model.model_json_schema(by_alias=True, mode="validation")
     body.pop("title", None)
     body.pop("description", None)
+    if f'"{_MARK}": true' in json.dumps(body):
+        body = _refer_quantities(body)
+        body.setdefault("$defs", {})[_QUANTITY_DEF] = _QUANTITY
     if provenance:
         defs = body.pop("$defs", {})
         body = _with_provenance(body)

@@ -32,36 +32,13 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, WithJsonSchema, fie
 
 from workbench.aircraft.plausibility import MACH_MAX
 from workbench.errors import quote
-from workbench.units import BARE_NUMBERS, MAX_QUANTITY_TEXT, UnitParseError, to_internal
+from workbench.json_schema import quantity_json_schema
+from workbench.units import BARE_NUMBERS, UnitParseError, to_internal
 
 __all__ = [
     "NonlinearRoll", "Controls", "Throttle", "Surface", "Feel", "Hinge", "Engine", "EngineOut", "Speeds", "Limits",
-    "merge", "quantity_json_schema",
+    "merge",
 ]
-
-
-#: a quantity as written: a number, then optionally a pint unit ("12.5 ft", "-3 deg/s",
-#: "0.63 rad/(rad/s)", "2e3 lbf*ft^2"); pint parses it, this only describes its shape
-QUANTITY_PATTERN = r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(\s+\S.*|[^\s\d.+-].*)?$"
-
-
-def quantity_json_schema(default: str, *, positive: bool = False, nonnegative: bool = False,
-                         fixed_unit: bool = False) -> dict[str, Any]:
-    """The JSON Schema of a quantity key's *input* (a number or a number-with-unit string):
-    what an editor validates and completes; the unit itself is pint's to judge."""
-    sign = " (positive)" if positive else " (not negative)" if nonnegative else ""
-    plain = (
-        f"a plain number is in {default}" if fixed_unit
-        else f"a plain number is in {default} only under `default_units: us-customary`"
-    )
-    return {
-        "anyOf": [
-            {"type": "number"},
-            {"type": "string", "pattern": QUANTITY_PATTERN, "maxLength": MAX_QUANTITY_TEXT},
-        ],
-        "description": f"a quantity{sign}: a number with a pint unit, e.g. '1 {default}'; {plain}",
-        "x-default-unit": default,
-    }
 
 
 def _q(

@@ -39,7 +39,7 @@ from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, WithJsonSchema, model_validator
 
-from workbench.aircraft.blocks import _q, quantity_json_schema
+from workbench.aircraft.blocks import _q
 from workbench.aircraft.loops import (
     GAIN_UNITS,
     INPUT_AXIS,
@@ -51,6 +51,7 @@ from workbench.aircraft.loops import (
     relative_degree,
 )
 from workbench.errors import quote
+from workbench.json_schema import quantity_json_schema
 from workbench.units import UnitParseError, to_internal
 
 __all__ = [

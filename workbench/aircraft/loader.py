@@ -38,12 +38,12 @@ from workbench.aircraft import atmosphere, plausibility
 from workbench.aircraft.aeroelastic import Aeroelastic, KeyedValueError, PanelModel
 from workbench.aircraft.blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from workbench.aircraft.blocks import _q as _quantity  # the quantity validator every block uses
-from workbench.aircraft.blocks import quantity_json_schema
 from workbench.aircraft.command import Command, merge_command
 from workbench.aircraft.loops import Loop, check_targets
 from workbench.aircraft.state_space import StateSpace
 from workbench.aircraft.uncertainty import Uncertainty, block_validator
 from workbench.errors import InputError, InputWarning, one_line, quote
+from workbench.json_schema import quantity_json_schema
 from workbench.units import BARE_NUMBERS, G0, UnitParseError, to_internal
 
 __all__ = [

@@ -62,6 +62,11 @@ COMMANDS: dict[str, tuple[str, str, str]] = {
         "Compliance reports (HTML, PDF) of AIRCRAFT (ids or files), or of the whole database.",
     ),
     "requirements": ("requirements", "requirements_cmd", "List the requirement records of the catalogue."),
+    "schema": (
+        "schema",
+        "schema_cmd",
+        "Print the JSON Schema NAME (aircraft, catalogue, results, sweep, audit, uncertainty).",
+    ),
     "uncertainty": (
         "uncertainty",
         "uncertainty_cmd",
