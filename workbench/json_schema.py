@@ -122,9 +122,13 @@ def quantity_json_schema(default: str, *, positive: bool = False, nonnegative: b
     )
     # a marker, replaced by a reference to the shared definition once pydantic is done (it
     # refuses references to definitions it did not make)
+    what = (
+        f"a dimensionless number{sign} (or with a unit such as 'percent')" if default == "dimensionless"
+        else f"a quantity{sign} of the dimension of {default}: a number with a pint unit, e.g. '1.5 {default}'"
+    )
     return {
         _MARK: True,
-        "description": f"a quantity{sign} in any unit of {default}'s dimension, e.g. '1 {default}'; {plain}",
+        "description": f"{what}; {plain}",
         "x-default-unit": default,
     }
 

@@ -1076,35 +1076,79 @@ def _post_validate(model: AircraftModel) -> list[_InvalidError]:
     """Checks that need more than one block: complete axes, geometry the aero sets need."""
     problems: list[_InvalidError] = []
     for i, c in enumerate(model.conditions):
-        for name, block, spec in (("aero", c.aero, AERO_KEYS), ("dimensional", c.dimensional, DIMENSIONAL_KEYS)):
-            if block is None:
-                continue
-            gap = _incomplete(block.model_dump(), spec)
-            if gap:
-                problems.append(_InvalidError(i, ("conditions", i, name, gap[0]), f"{name}.{gap[0]}", gap[1]))
-        d = c.dimensional
-        if d is not None and d.has("lat") and d.primed is None:
-            problems.append(
-                _InvalidError(
-                    i,
-                    ("conditions", i, "dimensional"),
-                    "dimensional.primed",
-                    "missing required value with lateral derivatives: true when L', N' "
-                    "(inertia coupling eliminated) are given, false for plain L, N",
-                )
-            )
-        if c.aero is not None:
-            for axis, key, what in (("lon", "cbar", "longitudinal"), ("lat", "b", "lateral")):
-                if c.aero.has(axis) and getattr(model.geometry, key) is None:
-                    problems.append(
-                        _InvalidError(
-                            i,
-                            ("geometry",),
-                            f"geometry.{key}",
-                            f"missing required value (the {what} aero set needs it)",
-                        )
-                    )
+        problems.extend(_block_checks(i, c.aero, c.dimensional, model.geometry))
     return problems
+
+
+def _block_checks(i: int, aero: Aero | None, dimensional: Dimensional | None,
+                  geometry: Geometry | None) -> list[_InvalidError]:
+    """:func:`_post_validate`'s checks of condition ``i``'s derivative blocks (``geometry``
+    None: not known to be valid, its check left out)."""
+    problems: list[_InvalidError] = []
+    for name, block, spec in (("aero", aero, AERO_KEYS), ("dimensional", dimensional, DIMENSIONAL_KEYS)):
+        if block is None:
+            continue
+        gap = _incomplete(block.model_dump(), spec)
+        if gap:
+            problems.append(_InvalidError(i, ("conditions", i, name, gap[0]), f"{name}.{gap[0]}", gap[1]))
+    d = dimensional
+    if d is not None and d.has("lat") and d.primed is None:
+        problems.append(
+            _InvalidError(
+                i,
+                ("conditions", i, "dimensional"),
+                "dimensional.primed",
+                "missing required value with lateral derivatives: true when L', N' "
+                "(inertia coupling eliminated) are given, false for plain L, N",
+            )
+        )
+    if aero is not None and geometry is not None:
+        for axis, key, what in (("lon", "cbar", "longitudinal"), ("lat", "b", "lateral")):
+            if aero.has(axis) and getattr(geometry, key) is None:
+                problems.append(
+                    _InvalidError(
+                        i,
+                        ("geometry",),
+                        f"geometry.{key}",
+                        f"missing required value (the {what} aero set needs it)",
+                    )
+                )
+    return problems
+
+
+def _partial_checks(exc: ValidationError, data: dict[str, Any], path: str, lines: dict) -> list[InputError]:
+    """When the file as a whole does not validate: :func:`_block_checks` of every derivative
+    block (and the geometry) that validates on its own, so that ``workbench validate`` also
+    lists the incomplete axes of a file with other problems."""
+    bad = {tuple(e["loc"][:3]) for e in exc.errors()} | {tuple(e["loc"][:1]) for e in exc.errors()}
+    conds = data.get("conditions")
+    if not isinstance(conds, list):
+        return []
+
+    def alone(model: Any, raw: Any, where: tuple[Any, ...]) -> Any:
+        if raw is None or where in bad or not isinstance(raw, dict):
+            return None
+        try:
+            return model.model_validate(raw)
+        except ValidationError:  # reported already, within the whole file's errors
+            return None
+
+    geometry = alone(Geometry, data.get("geometry"), ("geometry",))
+    out: list[InputError] = []
+    seen: set[str] = set()
+    for i, c in enumerate(conds):
+        if not isinstance(c, dict):
+            continue
+        aero = alone(Aero, c.get("aero"), ("conditions", i, "aero"))
+        dimensional = alone(Dimensional, c.get("dimensional"), ("conditions", i, "dimensional"))
+        for err in _block_checks(i, aero, dimensional, geometry):
+            cid = c.get("id")
+            problem = InputError(err.message, file=path, condition=str(cid) if cid is not None else f"#{i + 1}",
+                                 key=err.key, line=_line(lines, err.loc))
+            if str(problem) not in seen:  # the geometry's gap once, not once per condition
+                seen.add(str(problem))
+                out.append(problem)
+    return out
 
 
 class _InvalidError(Exception):
@@ -1164,13 +1208,12 @@ def _parse(text: str, path: str, stem: str | None, problems: list[InputError]) -
             model = AircraftModel.model_validate(data)
         except ValidationError as exc:
             problems.extend(_validation_problems(exc, data, path, lines))
+            problems.extend(_partial_checks(exc, data, path, lines))
             return None
         invalid = _post_validate(model)
         for err in invalid:
             cid = model.conditions[err.index].id
             problems.append(InputError(err.message, file=path, condition=cid, key=err.key, line=_line(lines, err.loc)))
-        if invalid:
-            return None
         # blocks at aircraft level apply to every condition; a condition's own keys win
         blocks = [b for b in SHARED_BLOCKS if b in data]
         if blocks:
@@ -1185,15 +1228,10 @@ def _parse(text: str, path: str, stem: str | None, problems: list[InputError]) -
                 return None
     finally:
         BARE_NUMBERS.reset(token)
-    if stem is not None and model.id != stem:
-        problems.append(
-            InputError(
-                f"id {quote(model.id)} must equal the file name stem {quote(stem)}",
-                file=path,
-                key="id",
-                line=lines.get(("id",)),
-            )
-        )
+    if invalid:  # the merged blocks were still checked, for every problem at once
+        _stem_check(model, stem, path, lines, problems)
+        return None
+    _stem_check(model, stem, path, lines, problems)
     conditions = []
     for i, c in enumerate(model.conditions):
         est = [
@@ -1233,6 +1271,18 @@ def _parse(text: str, path: str, stem: str | None, problems: list[InputError]) -
         pilot_x=g.pilot_x,
         provenance={".".join(map(str, p)): note for p, note in sorted(found.items(), key=lambda kv: str(kv[0]))},
     )
+
+
+def _stem_check(model: AircraftModel, stem: str | None, path: str, lines: dict, problems: list[InputError]) -> None:
+    if stem is not None and model.id != stem:
+        problems.append(
+            InputError(
+                f"id {quote(model.id)} must equal the file name stem {quote(stem)}",
+                file=path,
+                key="id",
+                line=lines.get(("id",)),
+            )
+        )
 
 
 def parse_aircraft(text: str, path: str = "<string>", stem: str | None = None) -> Aircraft:

@@ -175,7 +175,36 @@ def validate_results(doc: Any, path: str) -> dict[str, Any]:
                     f"not a results document: {trail}: requirement {f['requirement']!r} appears twice", file=path
                 )
             rids.add(f["requirement"])
+    _check_schema(doc, path)
     return doc
+
+
+def _check_schema(doc: dict[str, Any], path: str) -> None:
+    """The whole document against its schema (:class:`workbench.results.schema.ResultsDocument`,
+    what ``workbench schema results`` publishes): an unknown key, a wrong type or value
+    anywhere is refused, the first problem named with its place (and how many more)."""
+    from pydantic import ValidationError
+
+    from workbench.results.schema import ResultsDocument
+
+    try:
+        ResultsDocument.model_validate(doc, strict=True)
+    except ValidationError as exc:
+        errors = exc.errors()
+        err = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
+        loc = list(err["loc"])
+        trail = ""
+        if len(loc) >= 2 and loc[0] == "conditions" and isinstance(loc[1], int):
+            cid = doc["conditions"][loc[1]].get("id")
+            trail, loc = f"conditions[{loc[1]}] ({cid})", loc[2:]
+        for part in loc:
+            trail += f"[{part}]" if isinstance(part, int) else f"{': ' if trail else ''}{part}"
+        what = "unknown key" if err["type"] == "extra_forbidden" else str(err["msg"])
+        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        raise InputError(
+            f"not a results document: {trail or 'the top level'}: {what}{more} (`workbench schema results`)",
+            file=path,
+        ) from None
 
 
 def load_baseline_file(path: str) -> Baseline:
