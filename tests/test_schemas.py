@@ -139,12 +139,20 @@ def _bad_provenance_key(d):
     d["geometry"]["S"] = {"value": d["geometry"]["S"], "source": "a note under a key the loader does not know"}
 
 
-def _bad_phase_type(d):
+def _bad_block_type(d):
     d["conditions"][0]["trim"] = "level"
 
 
+def _unknown_phase(d):
+    d["conditions"][0]["phase"] = "CRUISE"
+
+
+def _unknown_document(d):
+    d["basis"] = [*d["basis"], "MIL-F-8785B"]
+
+
 REFUSED = [_misspelt_condition_key, _misspelt_top_key, _misspelt_derivative, _not_a_quantity, _bad_provenance_key,
-           _bad_phase_type]
+           _bad_block_type, _unknown_phase, _unknown_document]
 
 
 @pytest.mark.parametrize("mutate", REFUSED, ids=[m.__name__.strip("_") for m in REFUSED])

@@ -358,7 +358,8 @@ SHARED_BLOCKS = tuple(_SharedBlocks.model_fields)
 
 class ConditionModel(_SharedBlocks):
     id: str
-    phase: str
+    # the words in the schema for an editor's completion; the validator below says "did you mean"
+    phase: str = Field(json_schema_extra={"enum": list(PHASES)})
     description: str | None = None
     source: str | None = None
     altitude: Length
@@ -446,8 +447,8 @@ class AircraftModel(_SharedBlocks):
     default_units: Literal["us-customary"] | None = None
     id: str
     name: str
-    class_: str = Field(alias="class")
-    basis: list[str]
+    class_: str = Field(alias="class", json_schema_extra={"enum": list(CLASSES)})
+    basis: list[str] = Field(json_schema_extra={"items": {"enum": list(DOCUMENTS)}})
     source: str
     notes: str | None = None
     part23_category: Literal["normal", "utility", "acrobatic", "commuter"] | None = None
