@@ -197,7 +197,8 @@ def test_a_long_bad_value_is_quoted_by_a_prefix(tmp_path, capsys):
 
 def test_nul_gives_one_line(tmp_path, capsys):
     _refused(tmp_path, capsys, _sub("name: Calspan NT-33A", 'name: "Calspan\\0NT-33A"'), "'name'", "NUL")
-    _refused(tmp_path, capsys, _sub("name: Calspan NT-33A", "name: Calspan\0NT-33A"), "line 9")
+    line = GOOD.splitlines().index("name: Calspan NT-33A") + 1  # line 10 of the embedded file
+    _refused(tmp_path, capsys, _sub("name: Calspan NT-33A", "name: Calspan\0NT-33A"), f"line {line}")
 
 
 # -------------------------------------------------- reused embedded id (item 12)

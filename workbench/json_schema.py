@@ -38,7 +38,6 @@ __all__ = [
     "Open",
     "document_schema",
     "dumps_schema",
-    "first_problems",
     "QUANTITY_PATTERN",
     "quantity_json_schema",
 ]
@@ -195,14 +194,3 @@ def document_schema(
 def dumps_schema(schema: dict[str, Any]) -> str:
     """The schema's text: keys sorted, two-space indent, one final newline (deterministic)."""
     return json.dumps(schema, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
-
-
-def first_problems(exc: Any, limit: int = 1) -> list[str]:
-    """The first ``limit`` errors of a pydantic ``ValidationError`` as 'key.path: message'
-    (an unknown key says so), in pydantic's order."""
-    out = []
-    for err in exc.errors()[:limit]:
-        loc = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err["loc"]).lstrip(".")
-        msg = "unknown key" if err["type"] == "extra_forbidden" else str(err["msg"])
-        out.append(f"{loc or 'the top level'}: {msg}")
-    return out

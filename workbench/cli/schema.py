@@ -107,6 +107,7 @@ def schema_text(name: str) -> str:
     "--write",
     "folder",
     type=click.Path(file_okay=False),
+    metavar="FOLDER",
     help="Write every schema as FOLDER/NAME.schema.json instead of printing one.",
 )
 def schema_cmd(name: str | None, folder: str | None) -> None:
