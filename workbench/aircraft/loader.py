@@ -1229,10 +1229,9 @@ def _parse(text: str, path: str, stem: str | None, problems: list[InputError]) -
                 return None
     finally:
         BARE_NUMBERS.reset(token)
-    if invalid:  # the merged blocks were still checked, for every problem at once
-        _stem_check(model, stem, path, lines, problems)
-        return None
     _stem_check(model, stem, path, lines, problems)
+    if invalid:  # the merged blocks and the name were still checked, for every problem at once
+        return None
     conditions = []
     for i, c in enumerate(model.conditions):
         est = [
