@@ -28,10 +28,11 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, WithJsonSchema, field_validator, model_validator
 
 from workbench.aircraft.plausibility import MACH_MAX
 from workbench.errors import quote
+from workbench.json_schema import quantity_json_schema
 from workbench.units import BARE_NUMBERS, UnitParseError, to_internal
 
 __all__ = [
@@ -49,7 +50,8 @@ def _q(
     fixed_unit: bool = False,
 ):
     """The validator of a quantity key. ``fixed_unit``: the contract fixes the unit of a plain
-    number (derivatives, gains), so it is accepted whatever the file declares."""
+    number (derivatives, gains), so it is accepted whatever the file declares. Its JSON
+    Schema is the input's (:func:`quantity_json_schema`), not the float it becomes."""
 
     def parse(raw: Any) -> float:
         token = BARE_NUMBERS.set(True) if fixed_unit else None
@@ -66,7 +68,8 @@ def _q(
             raise ValueError(f"must not be negative, got {quote(raw)}")
         return v
 
-    return BeforeValidator(parse)
+    schema = quantity_json_schema(default, positive=positive, nonnegative=nonnegative, fixed_unit=fixed_unit)
+    return BeforeValidator(parse, json_schema_input_type=Annotated[Any, WithJsonSchema(schema)])
 
 
 PosAngle = Annotated[float, _q("deg", "rad", positive=True)]
