@@ -49,7 +49,7 @@ DELAY_MODELS = {"pade1": 1, "pade2": 2, "exact": None}
 #: Pade delay of a nanosecond has poles at 1e9 1/s that no eigenvalue solver places
 MIN_TIME_CONSTANT = 1e-3
 
-Damping = Annotated[float, _q("dimensionless")]
+Damping = Annotated[float, _q("dimensionless", fixed_unit=True)]  # a ratio: a plain number in any file
 
 
 class PilotLoop(BaseModel):

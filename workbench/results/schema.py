@@ -6,7 +6,8 @@ Fixed by the contract, so an unknown key is an error (``extra: forbid``): the to
 condition, its flight condition and context, a mode, a metric, a finding and its limit
 checks, the roll response and the engine-out summary. Left open (keys named by the data, or
 sections whose detail belongs to their own modules and is not fixed here): the per-loop
-``sas`` studies, ``pilot_responses`` and ``aeroelastic``; they are objects of any keys.
+``sas`` studies, the ``pilot`` loops' studies, ``pilot_responses`` and ``aeroelastic``; they are
+objects of any keys.
 
 Numbers: a :data:`~workbench.json_schema.Number` (finite, or "inf" / "-inf" in the JSON
 text); null is "no value" (the reason stands beside it). Quantities are
@@ -236,6 +237,14 @@ class LoopStudy(Open):
     name: str
 
 
+class PilotLoopStudy(Open):
+    """One pilot loop's study (``workbench.results.pilot_summary``): its keys are that module's;
+    the name and whether it was evaluated are fixed here."""
+
+    name: str
+    evaluated: bool
+
+
 class ConditionResults(Closed):
     """One flight condition's results."""
 
@@ -260,6 +269,7 @@ class ConditionResults(Closed):
     bare_mode_notes: list[str] | None = None
     bare_findings: list[BareFinding] | None = None
     sas: list[LoopStudy] | None = None
+    pilot: list[PilotLoopStudy] | None = None
     aeroelastic: dict[str, Any] | None = None
     rigid_modes: dict[str, Mode] | None = None
     rigid_mode_notes: list[str] | None = None
