@@ -367,3 +367,17 @@ def test_report_part_and_input_appendix(navion, navion_results):
     assert "K_p = -0.2" in html and "exact: 20.5 dB at 4.45 rad/s" in html
     rows = [r for t in input_tables(navion[0])["nominal"] for r in t["rows"] if str(r[0]).startswith("pilot loop")]
     assert len(rows) == 3 and "gain 0.2 rad/rad" in rows[0][3] and "delay 0.1 s" in rows[0][3]
+
+
+def test_a_bad_pilot_entry_exits_2_and_writes_nothing(tmp_path, capsys):
+    from workbench.cli import main
+
+    data = _navion_data()
+    data["conditions"][0]["pilot"][0]["damping"] = 0
+    bad = tmp_path / "navion.yaml"
+    bad.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    out = tmp_path / "out.json"
+    assert main(["check", str(bad), "--json", str(out)]) == 2
+    assert not out.exists()
+    err = capsys.readouterr().err.strip()
+    assert "condition 'nominal'" in err and "pilot.0.damping" in err and len(err.splitlines()) == 1
