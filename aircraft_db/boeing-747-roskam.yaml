@@ -51,6 +51,7 @@ conditions:
         gain: -0.02 rad/(ft/s)
         actuator: 20 1/s     # throttle servo
         sensor: 1 s          # airspeed sensor lag
+        autopilot_mode: autothrottle  # Roskam §11.5.3 Fig 11.39 (workbench/data/autopilot_modes.yaml)
     aero:
       CL: 1.76             # C_L1
       CD: 0.2630           # C_D1 (= C_Tx1 in level flight)

@@ -52,6 +52,7 @@ sas:
     gain: 1.5              # rad/(rad/s): rudder per yaw rate (positive = the damping sign here)
     washout: 3 s
     actuator: 10 1/s
+    autopilot_mode: yaw_damper   # annunciator YD (Roskam Appendix E; workbench/data/autopilot_modes.yaml)
 geometry: {S: 511 m^2, b: 59.64 m, cbar: 8.324 m}      # E&R 747 data, via the transcription
 conditions:
   - id: cruise-40kft

@@ -38,6 +38,7 @@ from workbench.aircraft.aeroelastic import Aeroelastic, KeyedValueError, PanelMo
 from workbench.aircraft.blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from workbench.aircraft.blocks import _q as _quantity  # the quantity validator every block uses
 from workbench.aircraft.command import Command, merge_command
+from workbench.aircraft.autopilot import check_modes
 from workbench.aircraft.loops import Loop, check_targets
 from workbench.aircraft.state_space import StateSpace
 from workbench.aircraft.uncertainty import Uncertainty, block_validator
@@ -340,6 +341,7 @@ class _SharedBlocks(_Strict):
     def _cascades(cls, v: list[Loop] | None) -> list[Loop] | None:
         if v:
             check_targets(v)
+            check_modes(v)  # the engage logic: every loop of the list is engaged at once
         return v
 
 

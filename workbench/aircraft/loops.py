@@ -6,7 +6,10 @@ loop *elements* a loop or a command path (:mod:`workbench.aircraft.command`) wri
 series: a general transfer function ``compensator: {num: [...], den: [...]}`` (coefficients
 in descending powers of s, s in 1/s) or a named form (``lead``, ``lag``, ``washout``,
 ``first_order``, ``proportional_integral``, ``second_order``, ``notch``), one mapping or a
-list of them in series. Closing the loops on a linear model is :mod:`workbench.dynamics.sas`'s."""
+list of them in series. ``autopilot_mode:`` names the autopilot mode a loop belongs to (a
+cascade's inner loop without one belongs to its outer loop's mode); the mode catalogue and the
+engage logic are :mod:`workbench.aircraft.autopilot`'s. Closing the loops on a linear model is
+:mod:`workbench.dynamics.sas`'s."""
 
 from __future__ import annotations
 
@@ -277,6 +280,9 @@ class Loop(BaseModel):
     sample_period: PosTime | None = None
     compensator: Elements | None = None  # general transfer functions in series (after the named ones)
     mode: Literal["short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral"] | None = None
+    # the autopilot mode the loop belongs to (workbench/data/autopilot_modes.yaml); checked with
+    # the engage logic of the whole list by workbench.aircraft.autopilot.check_modes at load
+    autopilot_mode: str | None = None
 
     @field_validator("name")
     @classmethod

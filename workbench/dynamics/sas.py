@@ -17,12 +17,20 @@ a condition (a condition's list replaces the aircraft's)::
         compensator: {num: [1, 2], den: [1, 0]}  # optional: num(s)/den(s), or a list of elements
         sample_period: 0.05 s  # optional: digital loop, sampled and held (zero-order hold)
         mode: dutch_roll       # optional: the mode the loop is meant to change (default from input)
+        autopilot_mode: yaw_damper  # optional: the autopilot mode it belongs to (autopilot.py)
 
 **Cascades.** A loop may give ``target: <loop name>`` instead of ``surface:``: its output
 ``gain * H(s) * input`` is then the *reference* of that loop (same axis), whose surface moves
 by ``gain_t * H_t(s) * (input_t - reference)`` (several loops on one target add their
 outputs). With no loop targeting it a loop is as before (reference 0). An ``h`` loop that is
 a target integrates the altitude rate before the reference is subtracted.
+
+**Autopilot modes.** ``autopilot_mode:`` names the mode of Roskam's function catalogue a loop
+belongs to (``altitude_hold``, ``glideslope_hold``, ``yaw_damper``, ``autothrottle`` ...: the
+catalogue workbench/data/autopilot_modes.yaml); an inner loop of a cascade without one belongs to
+its outer loop's mode. All loops of a list are engaged together: the loader refuses a loop
+sensing a signal its mode does not use and two modes that conflict
+(:func:`workbench.aircraft.autopilot.check_modes`). The closed loops do not depend on the tag.
 
 **Sign convention.** ``gain`` is the factor of a *positive* feedback path: the surface moves by
 ``gain * H(s) * input``, in the surface sign conventions of the derivatives (elevator and
