@@ -35,10 +35,10 @@ from pydantic import (
 
 from workbench.aircraft import atmosphere, plausibility
 from workbench.aircraft.aeroelastic import Aeroelastic, KeyedValueError, PanelModel
+from workbench.aircraft.autopilot import check_modes
 from workbench.aircraft.blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from workbench.aircraft.blocks import _q as _quantity  # the quantity validator every block uses
 from workbench.aircraft.command import Command, merge_command
-from workbench.aircraft.autopilot import check_modes
 from workbench.aircraft.loops import Loop, check_targets
 from workbench.aircraft.state_space import StateSpace
 from workbench.aircraft.uncertainty import Uncertainty, block_validator
