@@ -8,7 +8,9 @@ in descending powers of s, s in 1/s) or a named form (``lead``, ``lag``, ``washo
 ``first_order``, ``proportional_integral``, ``second_order``, ``notch``), one mapping or a
 list of them in series. ``autopilot_mode:`` names the autopilot mode a loop belongs to (a
 cascade's inner loop without one belongs to its outer loop's mode); the mode catalogue and the
-engage logic are :mod:`workbench.aircraft.autopilot`'s. Closing the loops on a linear model is
+engage logic are :mod:`workbench.aircraft.autopilot`'s; ``step_limits: {settling_time: 20 s,
+overshoot: 10 %, rise_time: 5 s, source: ..., verified: false}`` are upper limits on the loop's
+unit-step response that the report marks and compares (:class:`StepLimits`). Closing the loops on a linear model is
 :mod:`workbench.dynamics.sas`'s."""
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from workbench.units import UnitParseError, to_internal
 __all__ = [
     "Loop", "INPUT_AXIS", "SURFACE_AXIS", "GAIN_UNITS", "DEFAULT_MODE", "MODES", "MAX_GAIN", "MAX_TIME_CONSTANT",
     "Compensator", "Element", "Elements", "series", "relative_degree", "MAX_COEFFICIENT", "MAX_ORDER",
-    "check_targets",
+    "check_targets", "StepLimits",
 ]
 
 INPUT_AXIS = {
@@ -258,6 +260,26 @@ def relative_degree(elements: tuple[Element, ...] | None) -> int:
     return len(den) - len(num)
 
 
+class StepLimits(_Strict):
+    """Upper limits on a loop's closed-loop unit-step response (``step_limits:``): rise time
+    (10-90 %), settling time (2 %) and overshoot (percent of the steady state), at least one,
+    with where they come from and whether they were checked on that page."""
+
+    rise_time: PosTime | None = None
+    settling_time: PosTime | None = None
+    overshoot: Annotated[float, _q("percent", nonnegative=True)] | None = None
+    source: str
+    verified: bool = False
+
+    @model_validator(mode="after")
+    def _some(self) -> StepLimits:
+        if self.rise_time is None and self.settling_time is None and self.overshoot is None:
+            raise ValueError("step_limits: give at least one of rise_time, settling_time, overshoot")
+        if not self.source.strip():
+            raise ValueError("step_limits: source: where the limits come from (a requirement, the book's page)")
+        return self
+
+
 class Loop(BaseModel):
     """One feedback loop of the ``sas`` block (internal units: s, 1/s, rad per input unit)."""
 
@@ -283,6 +305,9 @@ class Loop(BaseModel):
     # the autopilot mode the loop belongs to (workbench/data/autopilot_modes.yaml); checked with
     # the engage logic of the whole list by workbench.aircraft.autopilot.check_modes at load
     autopilot_mode: str | None = None
+    # what the loop's unit-step response should meet (a requirement or the book's value), marked
+    # and compared in the report's autopilot-mode section; the loops do not depend on it
+    step_limits: StepLimits | None = None
 
     @field_validator("name")
     @classmethod

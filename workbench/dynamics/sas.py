@@ -18,6 +18,7 @@ a condition (a condition's list replaces the aircraft's)::
         sample_period: 0.05 s  # optional: digital loop, sampled and held (zero-order hold)
         mode: dutch_roll       # optional: the mode the loop is meant to change (default from input)
         autopilot_mode: yaw_damper  # optional: the autopilot mode it belongs to (autopilot.py)
+        step_limits: {settling_time: 20 s, overshoot: 10 %, source: "..."}  # optional: marked in the report
 
 **Cascades.** A loop may give ``target: <loop name>`` instead of ``surface:``: its output
 ``gain * H(s) * input`` is then the *reference* of that loop (same axis), whose surface moves

@@ -189,12 +189,17 @@ def _augmented(ca: ConditionAnalysis, findings: list[dict[str, Any]], catalogue:
         bm = compute_metrics(bare, {})
         graded = evaluate_condition(catalogue, ca.aircraft.basis, condition_context(bare, bm))
         bare_findings = [{k: f.get(k) for k in _BARE_KEYS} for f in graded]
-    return {
+    out = {
         "bare_modes": bare_modes,
         "bare_mode_notes": bare_notes,
         "bare_findings": bare_findings,
         "sas": loop_summaries(ca, findings, catalogue),
     }
+    if any(lp.autopilot_mode is not None for lp in ca.condition.sas or ()):  # autopilot_summary.py
+        from workbench.results.autopilot_summary import autopilot_section
+
+        out["autopilot_modes"] = autopilot_section(ca, out["sas"])
+    return out
 
 
 def _roll_history(r: RollResponse | Exception | None, nonlinear: NonlinearRoll | None) -> dict[str, Any] | None:
