@@ -189,7 +189,7 @@ def _augmented(ca: ConditionAnalysis, findings: list[dict[str, Any]], catalogue:
         bm = compute_metrics(bare, {})
         graded = evaluate_condition(catalogue, ca.aircraft.basis, condition_context(bare, bm))
         bare_findings = [{k: f.get(k) for k in _BARE_KEYS} for f in graded]
-    out = {
+    out: dict[str, Any] = {
         "bare_modes": bare_modes,
         "bare_mode_notes": bare_notes,
         "bare_findings": bare_findings,
