@@ -220,3 +220,25 @@ def test_a_tagged_inner_loop_is_its_own_mode_and_still_in_the_chain():
     assert [(lp["name"], lp["role"], lp["modes"]) for lp in pah["loops"]] == [
         ("attitude hold", "inner", ["pitch_damper"]), ("altitude hold", "outer", ["pitch_attitude_hold"])]
     assert [r["loop"] for r in pah["studies"][0]["margins"]] == ["altitude hold", "attitude hold"]
+
+
+def test_the_report_block_renders_the_section(cascade):
+    """templates/autopilot_modes.html.j2 under StrictUndefined, with its two charts; the numbers
+    on the page are the section's."""
+    from workbench.report.compliance import _env, _num, autopilot_view
+
+    _ca, _sas_, section = cascade
+    view = autopilot_view({"autopilot_modes": section})
+    html = _env().get_template("autopilot_modes.html.j2").render(c={"autopilot_view": view}, print_mode=False)
+    study = section[0]["studies"][0]
+    assert "altitude_hold (ALT) — altitude hold" in html
+    assert "(inherited from the outer loop)" in html
+    for r in study["margins"]:
+        assert f"{_num(r['gain_margin']['value'], 3)} dB" in html
+    assert f"≤ {_num(1000.0)} s" in html and "test limits" in html and "not verified" in html
+    assert html.count("<svg") == 2
+    assert 'id="limit-settling_time"' in html and 'id="limit-overshoot"' in html
+    # no charts asked: the tables alone
+    bare = _env().get_template("autopilot_modes.html.j2").render(
+        c={"autopilot_view": autopilot_view({"autopilot_modes": section}, with_charts=False)}, print_mode=False)
+    assert "<svg" not in bare and "altitude_hold (ALT)" in bare

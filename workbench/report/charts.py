@@ -37,6 +37,8 @@ __all__ = [
     "root_locus_chart",
     "bode_chart",
     "step_chart",
+    "outer_locus_chart",
+    "mode_step_chart",
     "plane_chart",
     "fit_chart",
     "pilot_bode_chart",
@@ -532,6 +534,79 @@ def step_chart(loop: dict[str, Any], title: str) -> Figure:
     ax.set_xlim(0, t[-1])
     ax.grid(True, color="#ddd", lw=0.5)
     ax.legend(loc="best", fontsize=7)
+    return fig
+
+
+# ------------------------------------------------------------ autopilot modes
+
+
+def outer_locus_chart(study: dict[str, Any], title: str) -> Figure:
+    """Root locus of an autopilot mode's outer gain with its inner loops closed (the results'
+    ``autopilot_modes`` study): roots along the gain sweep shaded from light (gain 0) to dark
+    (4x nominal), the open-loop poles and zeros, the nominal gain's roots; gains inside the
+    Level-1 ranges of the loop's gain study, when it has one, in green."""
+    loc = study["root_locus"]
+    fig, ax = plt.subplots(figsize=(5.6, 4.6))
+    gains, poles = loc["gain"]["value"], loc["poles"]["value"]
+    nominal = loc["nominal_poles"]["value"]
+    unit = loc["gain"]["unit"]
+    l1 = (study.get("level1_gains") or {}).get("ranges", {}).get("value", [])
+    focus = [p for p in nominal if abs(p[0]) < 3 * max(1.0, max(abs(q[1]) for q in nominal))] or nominal
+    r = 1.3 * max([abs(p[0]) for p in focus] + [abs(p[1]) for p in focus] + [0.5])
+    xs = [p[0] for row in poles for p in row]
+    x1 = max(0.15 * r, max(xs) * 1.1 if xs and max(xs) > 0 else 0.15 * r)
+    top = max(abs(g) for g in gains) or 1.0
+    cmap = plt.get_cmap("Blues")
+    for g, row in zip(gains, poles):
+        inside = any(lo <= g <= hi for lo, hi in l1)
+        ax.plot([p[0] for p in row], [p[1] for p in row], ls="none", marker=".", markersize=3.5 if inside else 2.5,
+                color="#1a7f37" if inside else cmap(0.3 + 0.7 * abs(g) / top), zorder=2)
+    ol = loc["open_loop"]
+    ax.plot([p[0] for p in ol["poles"]["value"]], [p[1] for p in ol["poles"]["value"]], ls="none", marker="x",
+            color="#222", markersize=7, label="open-loop poles (outer gain 0)", zorder=3)
+    if ol["zeros"]["value"]:
+        ax.plot([p[0] for p in ol["zeros"]["value"]], [p[1] for p in ol["zeros"]["value"]], ls="none", marker="o",
+                mfc="none", color="#222", markersize=7, label="open-loop zeros", zorder=3)
+    ax.plot([p[0] for p in nominal], [p[1] for p in nominal], ls="none", marker="x", color="#c0392b", markersize=9,
+            mew=2, zorder=4, label=f"chosen gain {loc['nominal_gain']['value']:.4g} {unit}")
+    ax.plot([], [], ls="none", marker=".", color=cmap(0.65),
+            label=f"gain {loc['range']['value'][0]:.3g} to {loc['range']['value'][1]:.3g} {unit} (darker: larger)")
+    if study.get("level1_gains"):
+        lv = study["level1_gains"]
+        ax.plot([], [], ls="none", marker=".", color="#1a7f37",
+                label=f"Level 1 by {lv['requirement']}" + _ranges_text(l1, {"gain": {"unit": unit}}))
+    ax.axvline(0, color="#999", lw=0.8)
+    ax.axhline(0, color="#999", lw=0.8)
+    ax.set_xlim(-r, x1)
+    ax.set_ylim(-r, r)
+    ax.set_xlabel("real part  [1/s]")
+    ax.set_ylabel("imaginary part  [rad/s]")
+    ax.set_title(title)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=7, framealpha=0.9)
+    ax.grid(True, color="#eee", lw=0.5)
+    return fig
+
+
+def mode_step_chart(study: dict[str, Any], title: str) -> Figure:
+    """The outer loop's step response (:func:`step_chart`) with the loop's ``step_limits``
+    marked: rise- and settling-time limits as vertical lines, the overshoot limit as the
+    horizontal line it allows above the steady state."""
+    fig = step_chart({"step": study["step"]}, title)
+    ax = fig.axes[0]
+    lim = study.get("step_limits") or {}
+    yss = study["step"]["steady_state_value"]["value"]
+    colours = {"pass": "#1a7f37", "fail": "#c0392b", "not-evaluated": "#888"}
+    for row in lim.get("checks", []):
+        v, c = row["limit"]["value"], colours[row["status"]]
+        text = f"{row['metric'].replace('_', ' ')} limit {v:.3g} {row['limit']['unit']} ({row['status']})"
+        if row["metric"] == "overshoot":
+            ax.axhline(yss * (1.0 + v / 100.0), color=c, lw=1.2, ls="-.", label=text, gid="limit-overshoot")
+        else:
+            ax.axvline(v, color=c, lw=1.2, ls="-.", label=text, gid=f"limit-{row['metric']}")
+    if lim.get("checks"):
+        ax.set_xlim(0, max([ax.get_xlim()[1]] + [r["limit"]["value"] * 1.05 for r in lim["checks"]
+                                                  if r["metric"] != "overshoot"]))
+        ax.legend(loc="best", fontsize=7)
     return fig
 
 

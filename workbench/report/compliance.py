@@ -348,6 +348,42 @@ def _sas_charts(cond: dict, png: bool = False) -> list[Chart]:
     return out
 
 
+def autopilot_view(cond: dict, png: bool = False, with_charts: bool = True) -> list[dict[str, Any]]:
+    """The results' ``autopilot_modes`` section with each study's charts (the outer gain's root
+    locus, the outer loop's step response with its limits) for templates/autopilot_modes.html.j2."""
+    out = []
+    for m in cond.get("autopilot_modes") or []:
+        label = m["mode"] + (f" ({m['annunciator']})" if m["annunciator"] else "")
+        studies = []
+        for st in m["studies"]:
+            ch: list[Chart] = []
+            if with_charts and st["root_locus"]["evaluated"]:
+                ch.append(_chart(
+                    f"Outer-gain root locus: {label}, {st['outer']}",
+                    charts.outer_locus_chart(st, f"{label}: gain of the {st['outer']}, other loops closed"),
+                    f"Closed-loop roots as the gain of the {st['outer']} goes from 0 to 4x its value, every other "
+                    "loop of the axis closed at its gain (" + " → ".join(st["chain"]) + "); × black the open-loop "
+                    "poles, ○ the zeros, × red the chosen gain's roots.",
+                    png,
+                ))
+            if with_charts and st["step"].get("evaluated"):
+                lim = st["step_limits"]
+                given = (f"; dash-dot: the loop's step limits (source: {lim['source']}"
+                         + (")" if lim["verified"] else "; not verified)")
+                         if lim["given"] else "; the loop gives no step limits (no requirement or book value)")
+                ch.append(_chart(
+                    f"Mode step response: {label}, {st['outer']}",
+                    charts.mode_step_chart(st, f"{label}: unit step of the {st['outer']} reference"),
+                    f"{st['step']['output']} after a unit step of the outer loop's reference, all loops closed; dashed "
+                    f"the steady state (final-value theorem), shaded ±2 %{given}.",
+                    png,
+                ))
+            checks = {r["metric"]: r for r in st["step_limits"].get("checks", [])}
+            studies.append({**st, "charts": ch, "checks": checks})
+        out.append({**m, "label": label, "studies": studies})
+    return out
+
+
 _AXIS_TITLE = {"pitch": ("pitch", "q/F"), "roll": ("roll", "φ/F"), "yaw": ("Dutch roll", "β/F_r")}
 #: the plane criteria and the window of their chart (x range, y range)
 _PLANES = {
@@ -902,6 +938,7 @@ def build_view(
                 "roll_cross_check": (cond.get("roll_response") or {}).get("nonlinear"),
                 "side_by_side": _side_by_side(cond),
                 "engine_out_view": engine_out_view(cond),
+                "autopilot_view": autopilot_view(cond, png, with_charts),  # templates/autopilot_modes.html.j2
                 "inputs": (inputs or {}).get(cond["id"], []),
             }
         )
