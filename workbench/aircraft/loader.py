@@ -36,6 +36,7 @@ from pydantic import (
 
 from workbench.aircraft import atmosphere, plausibility
 from workbench.aircraft.aeroelastic import Aeroelastic, KeyedValueError, PanelModel
+from workbench.aircraft.autopilot import check_modes
 from workbench.aircraft.blocks import Controls, Engine, EngineOut, Limits, NonlinearRoll, Speeds, merge
 from workbench.aircraft.blocks import _q as _quantity  # the quantity validator every block uses
 from workbench.aircraft.command import Command, merge_command
@@ -352,6 +353,7 @@ class _SharedBlocks(_Strict):
     def _cascades(cls, v: list[Loop] | None) -> list[Loop] | None:
         if v:
             check_targets(v)
+            check_modes(v)  # the engage logic: every loop of the list is engaged at once
         return v
 
     @field_validator("pilot")

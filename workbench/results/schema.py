@@ -271,6 +271,7 @@ class ConditionResults(Closed):
     sas: list[LoopStudy] | None = None
     pilot: list[PilotLoopStudy] | None = None
     aeroelastic: dict[str, Any] | None = None
+    autopilot_modes: list[dict[str, Any]] | None = None  # workbench.results.autopilot_summary
     rigid_modes: dict[str, Mode] | None = None
     rigid_mode_notes: list[str] | None = None
 
