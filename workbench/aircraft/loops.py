@@ -29,6 +29,9 @@ __all__ = [
 INPUT_AXIS = {
     **dict.fromkeys(("u", "alpha", "q", "theta", "nz", "h"), "longitudinal"),
     **dict.fromkeys(("beta", "p", "r", "phi"), "lateral"),
+    # longitudinal path signals: flight-path angle (rad), sink rate h' = V gamma (ft/s) and
+    # Mach u / a (a: the condition's speed of sound, V / M)
+    **dict.fromkeys(("gamma", "hdot", "mach"), "longitudinal"),
 }
 SURFACE_AXIS = {"elevator": "longitudinal", "aileron": "lateral", "rudder": "lateral", "throttle": "longitudinal"}
 #: the unit of ``gain`` (surface rad per unit of the input), pint-readable
@@ -43,6 +46,10 @@ GAIN_UNITS = {
     "r": "rad/(rad/s)",
     "nz": "rad/g_load",
     "h": "rad/ft",
+    # longitudinal path signals
+    "gamma": "rad/rad",
+    "hdot": "rad/(ft/s)",
+    "mach": "rad/dimensionless",  # surface rad per unit Mach
 }
 #: the mode a loop is meant to change, by its input (``mode:`` overrides)
 DEFAULT_MODE = {
@@ -56,6 +63,10 @@ DEFAULT_MODE = {
     "theta": "short_period",
     "u": "phugoid",
     "h": "phugoid",
+    # longitudinal path signals: each holds the flight path, the phugoid's business
+    "gamma": "phugoid",
+    "hdot": "phugoid",
+    "mach": "phugoid",
 }
 MODES = ("short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral")
 #: |gain| above this (rad of surface per unit of the input: rad, rad/s, ft/s, ft, g) moves a
@@ -261,7 +272,10 @@ class Loop(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     name: str
-    input: Literal["u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi"]
+    input: Literal[
+        "u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi",
+        "gamma", "hdot", "mach",  # longitudinal path signals
+    ]
     surface: Literal["elevator", "aileron", "rudder", "throttle"] | None = None
     # a cascade: this loop's output gain*H(s)*input is the reference of the loop so named,
     # whose surface then moves by gain_t*H_t(s)*(input_t - reference) (check_targets)

@@ -125,6 +125,8 @@ class LinearModel:
     # the thrust input of a derivative-form model with a ``controls.throttle`` block: not a
     # pilot input (``inputs``), only autothrottle loops (sas.py) drive it
     thrust: ThrustInput | None = None
+    # the condition's speed of sound a = V / M, ft/s (what a ``mach`` loop's sensor divides u by)
+    speed_of_sound: float | None = None
 
     @property
     def theta0(self) -> float:
@@ -652,8 +654,10 @@ def longitudinal(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
     if not fc.has_longitudinal:
         return None
     if fc.state_space is not None:
-        return _state_space(fc, "longitudinal")
-    return _lon_aero(ac, fc) if fc.aero is not None else _lon_dimensional(ac, fc)
+        model = _state_space(fc, "longitudinal")
+    else:
+        model = _lon_aero(ac, fc) if fc.aero is not None else _lon_dimensional(ac, fc)
+    return dataclasses.replace(model, speed_of_sound=fc.V / fc.mach)
 
 
 def lateral(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
@@ -661,5 +665,7 @@ def lateral(ac: Aircraft, fc: FlightCondition) -> LinearModel | None:
     if not fc.has_lateral:
         return None
     if fc.state_space is not None:
-        return _state_space(fc, "lateral")
-    return _lat_aero(ac, fc) if fc.aero is not None else _lat_dimensional(ac, fc)
+        model = _state_space(fc, "lateral")
+    else:
+        model = _lat_aero(ac, fc) if fc.aero is not None else _lat_dimensional(ac, fc)
+    return dataclasses.replace(model, speed_of_sound=fc.V / fc.mach)

@@ -5,7 +5,7 @@ a condition (a condition's list replaces the aircraft's)::
 
     sas:
       - name: yaw damper
-        input: r               # u, alpha, q, theta, nz, h, beta, p, r, phi
+        input: r               # u, alpha, q, theta, nz, h, gamma, hdot, mach, beta, p, r, phi
         surface: rudder        # elevator, aileron, rudder or throttle (autothrottle: controls.throttle)
         gain: 1.0              # surface command = gain * H(s) * input (rad per input unit)
         washout: 3 s           # optional: H includes tau s/(tau s + 1)
@@ -36,7 +36,11 @@ Sensors are body-fixed: ``p`` and ``r`` are the body-axis rates (the model's sta
 stability-axis rates; they are rotated by the trim angle of attack), ``nz`` the normal load
 factor at the c.g. (g), ``u`` the airspeed perturbation (ft/s), ``h`` the altitude
 perturbation (ft; the integral of V gamma, so an altitude-hold loop adds that integrator),
-angles in rad. The pilot's
+angles in rad. Longitudinal path signals: ``gamma`` the flight-path angle theta - alpha (rad),
+``hdot`` the climb rate V gamma (ft/s, the sink rate's negative; no integrator), ``mach`` the
+Mach perturbation u / a (dimensionless, gain in surface rad per unit Mach) with a = V / M the
+condition's speed of sound (the ISA's at its altitude unless the file gives both speed and
+Mach; a sweep point's own V / M). The pilot's
 commands reach the surface directly; a loop adds its (actuated) command in series, so the
 model's inputs stay the pilot's surface commands.
 
@@ -152,6 +156,14 @@ def sensor_rows(model: LinearModel, signal: str) -> tuple[np.ndarray, np.ndarray
     if signal == "h":  # h_dot = V gamma; element_tf integrates it
         _A, _B, C1, D1 = model.output("gamma")
         return model.V * C1[0], model.V * D1[0]
+    if signal == "hdot":  # the sink rate's negative, h_dot = V gamma (ft/s), no integrator
+        _A, _B, C1, D1 = model.output("gamma")
+        return model.V * C1[0], model.V * D1[0]
+    if signal == "mach":  # M = u / a: the perturbation's Mach at the condition's speed of sound
+        if model.speed_of_sound is None:
+            raise ValueError("a mach loop needs the condition's speed of sound, which this model does not carry")
+        _A, _B, C1, D1 = model.output("u")
+        return C1[0] / model.speed_of_sound, D1[0] / model.speed_of_sound
     _A, _B, C1, D1 = model.output(signal)
     return C1[0], D1[0]
 
@@ -331,6 +343,7 @@ def close(model: LinearModel, loops: list[Loop], gains: list[float] | None = Non
         model.derivatives,
         model.foreign_states,
         names[len(model.states) :],
+        speed_of_sound=model.speed_of_sound,
     )
     return Augmented(closed, tuple(loops), T, zeig, (A, B, C, D), tuple(float(x) for x in g))
 

@@ -37,6 +37,7 @@ T_MIN, T_MAX = 5.0, 3000.0  # s
 #: the unit of each loop input signal (and of its reference)
 SIGNAL_UNITS = {"u": "ft/s", "alpha": "rad", "theta": "rad", "beta": "rad", "phi": "rad",
                 "q": "rad/s", "p": "rad/s", "r": "rad/s", "nz": "g", "h": "ft"}
+SIGNAL_UNITS.update({"gamma": "rad", "hdot": "ft/s", "mach": "dimensionless"})  # longitudinal path signals
 
 
 def _arrays(sys: control.StateSpace) -> tuple[np.ndarray, ...]:

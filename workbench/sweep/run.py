@@ -7,6 +7,7 @@ the blocks are put back in grid order, so the results do not depend on ``--worke
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from collections.abc import Callable
@@ -175,6 +176,8 @@ def _closed_loops(
         models, modesets = [], []
         for i in range(stack.size):
             model, modes = stack.model(i, template), bare_modes.modeset(i)
+            # the point's own speed of sound (a mach loop's sensor), not the template condition's
+            model = dataclasses.replace(model, speed_of_sound=float(P.V[i] / P.mach[i]))
             parts: dict[str, dict] = {"bare_models": {axis: model}, "bare_modes": {axis: modes}}
             if loops:
                 aug = close_loops(ac, fc, axis, model, {})
