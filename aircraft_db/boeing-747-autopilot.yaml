@@ -236,6 +236,7 @@ conditions:
         target: attitude hold
         gain: -0.1 deg/(ft/s)      # K_c = 0.1 deg/(ft/s): sinking faster than the law -> theta_ref up
         compensator: {proportional_integral: 0.6029 1/s}   # (s + 1/tau)/s: hdot + h/tau, tau 1.6586 s
+        flare: {glideslope: 2.5 deg, touchdown_distance: 1100 ft, touchdown_time: 4}   # Roskam eqns 11.33-11.42
     aero: &approach_aero
       CL: 1.76             # C_L1
       CD: 0.2630           # C_D1 (= C_Tx1 in level flight)
@@ -291,4 +292,5 @@ conditions:
         target: attitude hold
         gain: -1.0 deg/(ft/s)
         compensator: {proportional_integral: 0.6029 1/s}
+        flare: {glideslope: 2.5 deg, touchdown_distance: 1100 ft, touchdown_time: 4}
     aero: *approach_aero

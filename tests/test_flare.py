@@ -15,6 +15,7 @@ model's matrices, in total (not perturbation) variables with the altitude as a s
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import control
@@ -179,3 +180,58 @@ def test_flare_response_from_the_flare_height():
     # measured: 9.62 ft/s at 1.659 s (no flare: 9.64 ft/s at 16/9.64 = 1.659 s)
     assert -9.64 < hdot_td < -0.95 * 9.64
     assert t_td == pytest.approx(g.h_flare / -g.hdot_flare, rel=0.01)
+
+
+def test_flare_summary_in_the_results():
+    """The ``flare:`` key puts the flare into the loop's results: the law's numbers, the closed
+    loop's touchdown (the same as flare_response's), every number with its unit."""
+    from workbench.dynamics.flare import flare_summary
+
+    ac = _ac()
+    fc = ac.condition("flare")
+    model = analyse_condition(ac, fc).bare_models["longitudinal"]
+    loops = list(fc.sas)
+    s = flare_summary(model, loops, 1)
+    g = flare_geometry(221.0)
+    assert s["evaluated"] and s["closed_loop_stable"] and s["notes"] == []
+    assert s["tau"] == {"value": pytest.approx(g.tau, rel=1e-12), "unit": "s"}
+    assert s["h_flare"]["value"] == pytest.approx(g.h_flare, rel=1e-12) and s["h_flare"]["unit"] == "ft"
+    t = np.linspace(0.0, 4.0 * g.tau, 4001)
+    td = flare_response(model, loops, 1, g, t).touchdown()
+    assert td is not None
+    assert s["touchdown"]["time"]["value"] == pytest.approx(td[0], abs=1e-12)
+    assert s["touchdown"]["sink_rate"] == {"value": pytest.approx(-td[1], abs=1e-12), "unit": "ft/s"}
+    assert s["no_flare_sink_rate"]["value"] == pytest.approx(221.0 * math.tan(GS), rel=1e-12)
+    assert len(s["time"]["value"]) == len(s["h"]["value"]) == len(s["ideal_h"]["value"]) == 401
+    assert s == flare_summary(model, loops, 1)  # deterministic
+
+    def units(x):
+        if isinstance(x, dict):
+            if "value" in x:
+                assert "unit" in x, x
+            for v in x.values():
+                units(v)
+    units(s)
+    # a loop not trimmed on the glideslope says so
+    level = flare_summary(dataclasses.replace(model, gamma0=0.0), loops, 1)
+    assert any("not on the" in n for n in level["notes"])
+
+
+@pytest.mark.parametrize(("patch", "message"), [
+    ({"input": "h"}, r"flare: a flare coupler senses hdot"),
+    ({"flare": {"glideslope": "45 deg", "touchdown_distance": "1100 ft"}}, r"glideslope: 45 deg is no glideslope"),
+    ({"flare": {"glideslope": "2.5 deg", "touchdown_distance": "-1100 ft"}}, r"touchdown_distance"),
+    ({"flare": {"glideslope": "2.5 deg", "touchdown_distance": "1100 ft", "touchdown_time": 0.5}}, r"touchdown_time"),
+])
+def test_bad_flare_keys_are_one_line_errors(patch, message):
+    import yaml
+
+    from workbench.aircraft.loader import parse_aircraft
+    from workbench.errors import InputError
+
+    data = yaml.safe_load((DB / "boeing-747-autopilot.yaml").read_text())
+    cond = next(c for c in data["conditions"] if c["id"] == "flare")
+    cond["sas"][1].update(patch)
+    with pytest.raises(InputError, match=r"condition 'flare': key 'sas\.1.*" + message) as info:
+        parse_aircraft(yaml.safe_dump(data, sort_keys=False), "747-flare.yaml")
+    assert "\n" not in str(info.value)

@@ -6,7 +6,9 @@ loop *elements* a loop or a command path (:mod:`workbench.aircraft.command`) wri
 series: a general transfer function ``compensator: {num: [...], den: [...]}`` (coefficients
 in descending powers of s, s in 1/s) or a named form (``lead``, ``lag``, ``washout``,
 ``first_order``, ``proportional_integral``, ``second_order``, ``notch``), one mapping or a
-list of them in series. Closing the loops on a linear model is :mod:`workbench.dynamics.sas`'s."""
+list of them in series; ``flare: {glideslope, touchdown_distance, touchdown_time}`` marks an
+``hdot`` loop as a flare coupler (its response from the flare height is computed,
+:mod:`workbench.dynamics.flare`). Closing the loops on a linear model is :mod:`workbench.dynamics.sas`'s."""
 
 from __future__ import annotations
 
@@ -16,14 +18,14 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, model_validator
 
-from workbench.aircraft.blocks import PosTime, _q
+from workbench.aircraft.blocks import PosAngle, PosLength, PosTime, _q
 from workbench.errors import quote
 from workbench.units import UnitParseError, to_internal
 
 __all__ = [
     "Loop", "INPUT_AXIS", "SURFACE_AXIS", "GAIN_UNITS", "DEFAULT_MODE", "MODES", "MAX_GAIN", "MAX_TIME_CONSTANT",
     "Compensator", "Element", "Elements", "series", "relative_degree", "MAX_COEFFICIENT", "MAX_ORDER",
-    "check_targets",
+    "check_targets", "Flare",
 ]
 
 INPUT_AXIS = {
@@ -266,6 +268,24 @@ def relative_degree(elements: tuple[Element, ...] | None) -> int:
     return len(den) - len(num)
 
 
+class Flare(_Strict):
+    """The flare geometry of an ``hdot`` flare-coupler loop (Roskam Part II eqns 11.33-11.42):
+    the glideslope angle, the touchdown point's distance past the glideslope transmitter and
+    the touchdown time in units of the flare's time constant (the book: 2.5 deg, 1,100 ft, 4)."""
+
+    glideslope: PosAngle
+    touchdown_distance: PosLength
+    touchdown_time: Annotated[float, _q("dimensionless", positive=True)] = 4.0
+
+    @model_validator(mode="after")
+    def _sensible(self) -> Flare:
+        if not self.glideslope < math.radians(30.0):
+            raise ValueError(f"glideslope: {math.degrees(self.glideslope):.4g} deg is no glideslope (below 30 deg)")
+        if not self.touchdown_time > 1.0:
+            raise ValueError(f"touchdown_time: {self.touchdown_time:.4g} tau: touchdown comes after t = tau (above 1)")
+        return self
+
+
 class Loop(BaseModel):
     """One feedback loop of the ``sas`` block (internal units: s, 1/s, rad per input unit)."""
 
@@ -291,6 +311,8 @@ class Loop(BaseModel):
     sample_period: PosTime | None = None
     compensator: Elements | None = None  # general transfer functions in series (after the named ones)
     mode: Literal["short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral"] | None = None
+    # an hdot loop that is a flare coupler: its response from the flare height (dynamics/flare.py)
+    flare: Flare | None = None
 
     @field_validator("name")
     @classmethod
@@ -323,6 +345,8 @@ class Loop(BaseModel):
                 f"input {self.input!r} is {INPUT_AXIS[self.input]} but surface {self.surface!r} is "
                 f"{SURFACE_AXIS[self.surface]}: a loop must stay in one axis"
             )
+        if self.flare is not None and self.input != "hdot":
+            raise ValueError(f"flare: a flare coupler senses hdot (the sink rate), not {self.input!r}")
         # a compensator is proper by itself; one with a pole excess may carry the lead
         if self.lead is not None and self.lag is None and self.sensor is None and relative_degree(self.compensator) < 1:
             raise ValueError(

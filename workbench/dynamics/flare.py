@@ -26,11 +26,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import control
 import numpy as np
 
+from workbench.dynamics.sas import element_tf
 from workbench.dynamics.step import reference_system
 
 if TYPE_CHECKING:
@@ -38,7 +39,7 @@ if TYPE_CHECKING:
     from workbench.dynamics.sas import Loop
 
 __all__ = ["FlareGeometry", "flare_geometry", "flare_path", "flare_law", "touchdown_sink_rate", "FlareResponse",
-           "flare_response"]
+           "flare_response", "flare_summary"]
 
 
 @dataclass(frozen=True)
@@ -140,3 +141,80 @@ def flare_response(
     hdot = hdot0 + y[0]
     h = geometry.h_flare + hdot0 * t + y[1]
     return FlareResponse(t, h, hdot, hdot + h / geometry.tau)
+
+
+N_SIM, N_KEEP = 4001, 401  # samples simulated over [0, n tau] and kept for the results
+
+
+def _q(value: float | None, unit: str) -> dict[str, Any]:
+    return {"value": None if value is None else float(value), "unit": unit}
+
+
+def _is_law_filter(loop: Loop, tau: float) -> bool:
+    """Whether the loop's filter H(s) is the law's (s + 1/tau)/s (to 0.1 %, at 0.1 to 10 rad/s)."""
+    h = element_tf(loop)
+    w = np.array([0.1, 1.0, 10.0])
+    got = np.array([complex(h(1j * x)) for x in w])
+    want = (1j * w + 1.0 / tau) / (1j * w)
+    return bool(np.all(np.abs(got - want) <= 1e-3 * np.abs(want)))
+
+
+def flare_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str, Any]:
+    """The flare of loop ``index`` (an ``hdot`` loop with ``flare:``) for the results: the
+    law's geometry at the model's speed, the closed loop's response from the flare height over
+    [0, n τ] beside the ideal path, and the touchdown (first h = 0) with its sink rate."""
+    lp = loops[index]
+    assert lp.flare is not None
+    f = lp.flare
+    geo = flare_geometry(model.V, f.glideslope, f.touchdown_distance, f.touchdown_time)
+    t_end = geo.n_tau * geo.tau
+    out: dict[str, Any] = {
+        "law": "h = h_flare exp(-t/tau), h_dot = -h/tau (Roskam Part II eqns 11.33-11.42)",
+        "glideslope": _q(math.degrees(f.glideslope), "deg"),
+        "touchdown_distance": _q(f.touchdown_distance, "ft"),
+        "touchdown_time": _q(f.touchdown_time, "tau"),
+        "tau": _q(geo.tau, "s"),
+        "h_flare": _q(geo.h_flare, "ft"),
+        "hdot_flare": _q(geo.hdot_flare, "ft/s"),
+        "x_flare": {**_q(geo.x_flare, "ft"), "note": "the flare starts this far before the glideslope transmitter"},
+        "no_flare_sink_rate": {**_q(float(touchdown_sink_rate(model.V, f.glideslope)), "ft/s"),
+                               "note": "V tan(glideslope): the sink rate at the runway without a flare (Table 11.5)"},
+        "ideal_at_touchdown_time": {"h": _q(geo.h_flare * math.exp(-geo.n_tau), "ft"),
+                                    "hdot": _q(geo.hdot_flare * math.exp(-geo.n_tau), "ft/s")},
+    }
+    notes = []
+    if abs(model.gamma0 + f.glideslope) > 1e-3:
+        notes.append(
+            f"the condition is trimmed at gamma {math.degrees(model.gamma0):.4g} deg, not on the "
+            f"{math.degrees(f.glideslope):.4g} deg glideslope: the linearisation is not the approach's"
+        )
+    if not _is_law_filter(lp, geo.tau):
+        notes.append(
+            f"the loop's filter is not the law's (s + 1/tau)/s with 1/tau = {1.0 / geo.tau:.4g} 1/s: "
+            "the response is the loop's as written"
+        )
+    if any(x.sample_period is not None for x in loops):
+        return {**out, "evaluated": False, "notes": notes, "note": "digital loop: the flare response is not computed"}
+    t = np.linspace(0.0, t_end, N_SIM)
+    resp = flare_response(model, loops, index, geo, t)
+    poles = np.linalg.eigvals(np.asarray(reference_system(model, loops, index).A))
+    td = resp.touchdown()
+    keep = slice(None, None, (N_SIM - 1) // (N_KEEP - 1))
+    h_end, hdot_end = resp.at(t_end)
+    ideal_h, _ideal_hdot = flare_path(t, geo)
+    out.update({
+        "evaluated": True,
+        "closed_loop_stable": bool(max(poles.real) < 0.0),
+        "touchdown": (
+            {"time": _q(td[0], "s"), "sink_rate": _q(-td[1], "ft/s")} if td is not None
+            else {"time": _q(None, "s"), "sink_rate": _q(None, "ft/s"),
+                  "note": f"h stays above 0 until t = {t_end:.4g} s (n tau)"}
+        ),
+        "at_touchdown_time": {"h": _q(h_end, "ft"), "hdot": _q(hdot_end, "ft/s")},
+        "time": {"value": [float(x) for x in t[keep]], "unit": "s"},
+        "h": {"value": [float(x) for x in resp.h[keep]], "unit": "ft"},
+        "hdot": {"value": [float(x) for x in resp.hdot[keep]], "unit": "ft/s"},
+        "ideal_h": {"value": [float(x) for x in ideal_h[keep]], "unit": "ft"},
+        "notes": notes,
+    })
+    return out

@@ -17,6 +17,7 @@ a condition (a condition's list replaces the aircraft's)::
         compensator: {num: [1, 2], den: [1, 0]}  # optional: num(s)/den(s), or a list of elements
         sample_period: 0.05 s  # optional: digital loop, sampled and held (zero-order hold)
         mode: dutch_roll       # optional: the mode the loop is meant to change (default from input)
+        flare: {glideslope: 2.5 deg, touchdown_distance: 1100 ft}  # optional, hdot loops: a flare coupler
 
 **Cascades.** A loop may give ``target: <loop name>`` instead of ``surface:``: its output
 ``gain * H(s) * input`` is then the *reference* of that loop (same axis), whose surface moves

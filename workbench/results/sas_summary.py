@@ -17,6 +17,7 @@ import control
 import numpy as np
 
 from workbench.catalogue.records import Catalogue
+from workbench.dynamics.flare import flare_summary
 from workbench.dynamics.sas import Loop, broken_loop, critical_sample_period, loop_margins
 from workbench.dynamics.step import step_summary
 from workbench.dynamics.transfer import _trim
@@ -120,6 +121,8 @@ def loop_summaries(
             "nominal_poles": {"value": _sorted_roots(np.linalg.eigvals(aug.model.A)), "unit": "1/s"},
             "step": step_summary(model, axis_loops, axis_loops.index(loop)),
         }
+        if loop.flare is not None:  # a flare coupler: its response from the flare height
+            d["flare"] = flare_summary(model, axis_loops, axis_loops.index(loop))
         if loop.gain == 0:  # `check` has no --range: the study is left out, with the reason
             d["study_note"] = NO_DEFAULT_RANGE + "; `workbench gain ... --range LO:HI` studies it"
         if aug.sample_period is not None:
