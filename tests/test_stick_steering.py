@@ -1,6 +1,7 @@
 """Control stick steering of an inherently unstable airplane (Roskam Part II §11.5.4, Figs
-11.56–11.59; seed-methods VC-27) on an INVENTED stand-in: the embedded
-a-4d-aft-cg-stick-steering file, the A-4D's FC1 (CR-96008) with the c.g. moved 1.5 ft aft until
+11.56–11.59; seed-methods VC-27) on an INVENTED stand-in: the example file
+aircraft_db/examples/a-4d-aft-cg-stick-steering.yaml (not embedded: invented data stay out of
+the database, its audits and its invariants), the A-4D's FC1 (CR-96008) with the c.g. moved 1.5 ft aft until
 M_w > 0 (C_m_alpha > 0). The book's own airplane (Part I Table 5.5) is not available, so the
 book's GM = 19 dB and PM = 45 deg are NOT claimed here.
 
@@ -28,7 +29,7 @@ from workbench.aircraft.loader import load_aircraft
 from workbench.dynamics.sas import broken_loop, loop_margins
 from workbench.modes.analysis import analyse_condition
 
-FILE = DB / "a-4d-aft-cg-stick-steering.yaml"
+FILE = DB / "examples" / "a-4d-aft-cg-stick-steering.yaml"  # not embedded: invented data
 
 
 @pytest.fixture(scope="module")

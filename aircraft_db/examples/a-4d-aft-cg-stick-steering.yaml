@@ -1,4 +1,5 @@
-# INVENTED EXAMPLE (not published data, not verified): a statically unstable fighter for the
+# INVENTED EXAMPLE (not published data, not verified; kept out of the embedded database, so
+# `workbench list` and the audits do not offer it): a statically unstable fighter for the
 # control-stick-steering example of Roskam Part II 11.5.4 (Figs 11.56-11.59; seed-methods VC-27).
 # The book's airplane (Part I Table 5.5, a canard fighter) and its pitch-rate-to-canard transfer
 # function are not in the pages at hand, so this file builds a stand-in: the Douglas A-4D
