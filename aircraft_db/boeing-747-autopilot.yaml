@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Autopilot modes of Roskam Part II chapter 11 on "Airplane J" (Boeing 747-200), the worked
 # examples VC-24 (altitude hold), VC-26 (Mach hold) and VC-28 (automatic flare) of
 # /work/shared/reference/seed-methods.md, each a condition with its loops (tests/test_autopilot_modes.py).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/aircraft.schema.json
 # INVENTED EXAMPLE (not published data, not verified; kept out of the embedded database, so
 # `workbench list` and the audits do not offer it): a statically unstable fighter for the
 # control-stick-steering example of Roskam Part II 11.5.4 (Figs 11.56-11.59; seed-methods VC-27).
