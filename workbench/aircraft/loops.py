@@ -10,8 +10,9 @@ list of them in series. ``autopilot_mode:`` names the autopilot mode a loop belo
 cascade's inner loop without one belongs to its outer loop's mode); the mode catalogue and the
 engage logic are :mod:`workbench.aircraft.autopilot`'s; ``step_limits: {settling_time: 20 s,
 overshoot: 10 %, rise_time: 5 s, source: ..., verified: false}`` are upper limits on the loop's
-unit-step response that the report marks and compares (:class:`StepLimits`). Closing the loops on a linear model is
-:mod:`workbench.dynamics.sas`'s."""
+unit-step response that the report marks and compares (:class:`StepLimits`); ``flare: {glideslope, touchdown_distance, touchdown_time}`` marks an
+``hdot`` loop as a flare coupler (its response from the flare height is computed,
+:mod:`workbench.dynamics.flare`). Closing the loops on a linear model is :mod:`workbench.dynamics.sas`'s."""
 
 from __future__ import annotations
 
@@ -21,19 +22,22 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, BeforeValidator, ConfigDict, field_validator, model_validator
 
-from workbench.aircraft.blocks import PosTime, _q
+from workbench.aircraft.blocks import PosAngle, PosLength, PosTime, _q
 from workbench.errors import quote
 from workbench.units import UnitParseError, to_internal
 
 __all__ = [
     "Loop", "INPUT_AXIS", "SURFACE_AXIS", "GAIN_UNITS", "DEFAULT_MODE", "MODES", "MAX_GAIN", "MAX_TIME_CONSTANT",
     "Compensator", "Element", "Elements", "series", "relative_degree", "MAX_COEFFICIENT", "MAX_ORDER",
-    "check_targets", "StepLimits",
+    "check_targets", "StepLimits", "Flare",
 ]
 
 INPUT_AXIS = {
     **dict.fromkeys(("u", "alpha", "q", "theta", "nz", "h"), "longitudinal"),
     **dict.fromkeys(("beta", "p", "r", "phi"), "lateral"),
+    # longitudinal path signals: flight-path angle (rad), sink rate h' = V gamma (ft/s) and
+    # Mach u / a (a: the condition's speed of sound, V / M)
+    **dict.fromkeys(("gamma", "hdot", "mach"), "longitudinal"),
 }
 SURFACE_AXIS = {"elevator": "longitudinal", "aileron": "lateral", "rudder": "lateral", "throttle": "longitudinal"}
 #: the unit of ``gain`` (surface rad per unit of the input), pint-readable
@@ -48,6 +52,10 @@ GAIN_UNITS = {
     "r": "rad/(rad/s)",
     "nz": "rad/g_load",
     "h": "rad/ft",
+    # longitudinal path signals
+    "gamma": "rad/rad",
+    "hdot": "rad/(ft/s)",
+    "mach": "rad/dimensionless",  # surface rad per unit Mach
 }
 #: the mode a loop is meant to change, by its input (``mode:`` overrides)
 DEFAULT_MODE = {
@@ -61,6 +69,10 @@ DEFAULT_MODE = {
     "theta": "short_period",
     "u": "phugoid",
     "h": "phugoid",
+    # longitudinal path signals: each holds the flight path, the phugoid's business
+    "gamma": "phugoid",
+    "hdot": "phugoid",
+    "mach": "phugoid",
 }
 MODES = ("short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral")
 #: |gain| above this (rad of surface per unit of the input: rad, rad/s, ft/s, ft, g) moves a
@@ -284,13 +296,34 @@ class StepLimits(_Strict):
         return self
 
 
+class Flare(_Strict):
+    """The flare geometry of an ``hdot`` flare-coupler loop (Roskam Part II eqns 11.33-11.42):
+    the glideslope angle, the touchdown point's distance past the glideslope transmitter and
+    the touchdown time in units of the flare's time constant (the book: 2.5 deg, 1,100 ft, 4)."""
+
+    glideslope: PosAngle
+    touchdown_distance: PosLength
+    touchdown_time: Annotated[float, _q("dimensionless", positive=True)] = 4.0
+
+    @model_validator(mode="after")
+    def _sensible(self) -> Flare:
+        if not self.glideslope < math.radians(30.0):
+            raise ValueError(f"glideslope: {math.degrees(self.glideslope):.4g} deg is no glideslope (below 30 deg)")
+        if not self.touchdown_time > 1.0:
+            raise ValueError(f"touchdown_time: {self.touchdown_time:.4g} tau: touchdown comes after t = tau (above 1)")
+        return self
+
+
 class Loop(BaseModel):
     """One feedback loop of the ``sas`` block (internal units: s, 1/s, rad per input unit)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     name: str
-    input: Literal["u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi"]
+    input: Literal[
+        "u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi",
+        "gamma", "hdot", "mach",  # longitudinal path signals
+    ]
     surface: Literal["elevator", "aileron", "rudder", "throttle"] | None = None
     # a cascade: this loop's output gain*H(s)*input is the reference of the loop so named,
     # whose surface then moves by gain_t*H_t(s)*(input_t - reference) (check_targets)
@@ -312,6 +345,8 @@ class Loop(BaseModel):
     # what the loop's unit-step response should meet (a requirement or the book's value), marked
     # and compared in the report's autopilot-mode section; the loops do not depend on it
     step_limits: StepLimits | None = None
+    # an hdot loop that is a flare coupler: its response from the flare height (dynamics/flare.py)
+    flare: Flare | None = None
 
     @field_validator("name")
     @classmethod
@@ -344,6 +379,8 @@ class Loop(BaseModel):
                 f"input {self.input!r} is {INPUT_AXIS[self.input]} but surface {self.surface!r} is "
                 f"{SURFACE_AXIS[self.surface]}: a loop must stay in one axis"
             )
+        if self.flare is not None and self.input != "hdot":
+            raise ValueError(f"flare: a flare coupler senses hdot (the sink rate), not {self.input!r}")
         # a compensator is proper by itself; one with a pole excess may carry the lead
         if self.lead is not None and self.lag is None and self.sensor is None and relative_degree(self.compensator) < 1:
             raise ValueError(
