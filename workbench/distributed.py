@@ -20,6 +20,10 @@ Warnings a block raises in another process are shown here, in block order, as th
 in one process. A scheduler that cannot be reached is an :class:`~workbench.errors.InputError`
 on ``--scheduler`` (exit 2), raised before any block runs (:func:`check_scheduler` lets a
 command find out before it starts its progress bar).
+
+Dask is the optional ``dask`` extra (``pip install 'fq-workbench[dask]'``): it is imported only
+when a ``--scheduler`` is given, and a missing ``distributed`` package is the same one-line
+error on ``--scheduler`` naming the extra (:data:`INSTALL_DASK`).
 """
 
 from __future__ import annotations
@@ -37,13 +41,15 @@ from workbench import __version__
 from workbench.errors import InputError, WorkbenchError
 from workbench.pool import worker_pool
 
-__all__ = ["map_blocks", "check_scheduler", "CONNECT_TIMEOUT", "RETRIES"]
+__all__ = ["map_blocks", "check_scheduler", "CONNECT_TIMEOUT", "RETRIES", "INSTALL_DASK"]
 
 #: seconds to wait for the scheduler to answer (a closed port is retried until then)
 CONNECT_TIMEOUT = 20.0
 #: re-runs of a task that raised an unexpected exception (a worker's death is rescheduled by
 #: Dask itself, up to its ``distributed.scheduler.allowed-failures``)
 RETRIES = 3
+#: what a missing Dask says to install
+INSTALL_DASK = "pip install 'fq-workbench[dask]'"
 
 Warned = tuple[type[Warning], str, str, int]  # category, message, filename, line
 
@@ -88,7 +94,7 @@ def check_scheduler(address: str) -> None:
     """Connect to the scheduler at ``address`` and disconnect: a command checks it before its
     progress bar starts, so that an unreachable scheduler fails as any bad input does (one
     line, exit 2, nothing written) before the work begins."""
-    import distributed  # noqa: F401 - its loggers, made on import, are the ones to quiet
+    _require_distributed()  # its loggers, made on import, are the ones to quiet
 
     with _quiet("distributed"):
         _connect(address).close()
@@ -188,9 +194,21 @@ class _InOrder:
         return self.results
 
 
+def _require_distributed() -> None:
+    """Import ``distributed`` (the ``dask`` extra), or say in one line how to install it."""
+    try:
+        import distributed  # noqa: F401
+    except ImportError as exc:
+        raise InputError(
+            f"a Dask scheduler needs the dask extra, which is not installed ({exc.name or exc}): {INSTALL_DASK}",
+            key="--scheduler",
+        ) from None
+
+
 def _connect(address: str) -> Any:
     if not address.strip():
         raise InputError("empty scheduler address (expected tcp://HOST:PORT)", key="--scheduler")
+    _require_distributed()
     from distributed import Client
     from distributed.comm.addressing import parse_address
     from distributed.comm.registry import get_backend
@@ -217,7 +235,7 @@ def _on_dask(
     initargs: tuple[Any, ...],
     progress: Callable[[Any], Any] | None,
 ) -> list[Any]:
-    import distributed  # noqa: F401 - its loggers, made on import, are the ones to quiet
+    _require_distributed()  # its loggers, made on import, are the ones to quiet
 
     with _quiet("distributed"):
         client = _connect(address)
