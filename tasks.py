@@ -67,8 +67,8 @@ def ensure_venv(extras: str = "") -> None:
     print("done: .venv is ready", flush=True)
 
 
-def run(*cmd: str) -> int:
-    return subprocess.run(list(cmd), cwd=ROOT).returncode
+def run(*cmd: str, env: dict[str, str] | None = None) -> int:
+    return subprocess.run(list(cmd), cwd=ROOT, env={**os.environ, **(env or {})}).returncode
 
 
 def main(argv: list[str]) -> int:
@@ -82,7 +82,9 @@ def main(argv: list[str]) -> int:
     if task == "screenshot":
         return screenshot()
     if task == "docs":
-        return run(str(BIN / "mkdocs"), "build", "--strict", "--site-dir", "site", *rest)
+        # (Material's banner about MkDocs 2 off: the build's own warnings are what counts)
+        return run(str(BIN / "mkdocs"), "build", "--strict", "--site-dir", "site", *rest,
+                   env={"NO_MKDOCS_2_WARNING": "1"})
     if task == "test":
         workers = [] if any(a.startswith("-n") for a in rest) else ["-n", "auto"]  # 2 cores on CI
         return run(str(_python()), "-m", "pytest", *workers, *rest)

@@ -63,7 +63,7 @@ def test_validation_page_is_generated_from_the_tests(site):
     import test_published_modes as t
 
     html = (site / "validation" / "index.html").read_text()
-    for aircraft, cond, mode, what, printed, where in t.CASES:
+    for aircraft, cond, mode, what, printed, _where in t.CASES:
         name = f"{mode}.{'1/T' if what == 'inv_tau' else what}"
         row = re.search(
             rf"<td>{re.escape(aircraft)}</td>\s*<td>{re.escape(cond)}</td>\s*<td>{re.escape(name)}</td>\s*"

@@ -60,7 +60,8 @@ def render() -> str:
         out.append(f"## `workbench {name}`{more}\n\n```text\n{text}\n```\n")
         sub = getattr(command, "commands", None)
         for sub_name, sub_cmd in (sub or {}).items():
-            sub_ctx = click.Context(sub_cmd, info_name=sub_name, parent=click.Context(command, info_name=name, parent=ctx))
+            group_ctx = click.Context(command, info_name=name, parent=ctx)
+            sub_ctx = click.Context(sub_cmd, info_name=sub_name, parent=group_ctx)
             out.append(f"### `workbench {name} {sub_name}`\n\n```text\n{sub_cmd.get_help(sub_ctx)}\n```\n")
     return "\n".join(out)
 

@@ -32,7 +32,7 @@ PAGE = "validation.md"
 FOLD = 80
 #: a test (module, function name or docstring) that cites one of these reproduces a published value
 SOURCE = re.compile(
-    r"VC-\d+|CR-2144|CR-96008|Roskam|Etkin|Megson|Bertin|Goland|Glauert|Table [IVX\d]|Fig\.? ?\d|"
+    r"(?i:vc-?\d+)|CR-2144|CR-96008|Roskam|Etkin|Megson|Bertin|Goland|Glauert|Table [IVX\d]|Fig\.? ?\d|"
     r"[Ee]qn\.? ?\d|\bbook\b|printed|published|\[CHK\]|seed-methods"
 )
 
@@ -169,7 +169,7 @@ def _comment(lines: list[str], lineno: int) -> str:
     line = lines[lineno - 1]
     if "#" in line and not line.lstrip().startswith("#"):
         return line.split("#", 1)[1].strip()
-    above = []
+    above: list[str] = []
     i = lineno - 2
     while i >= 0 and lines[i].lstrip().startswith("#"):
         above.insert(0, lines[i].lstrip()[1:].strip())
