@@ -17,7 +17,7 @@ def aeroelastic_cmd() -> None:
     """Build the aeroelastic panel model ([A], [C]) of a planform file.
 
     `workbench aeroelastic build PLANFORM.yaml --out BLOCK.yaml` writes an `aeroelastic:`
-    block to paste into an aircraft file (the README's "The planform file" describes it)."""
+    block to paste into an aircraft file (docs/planform.md describes the planform file)."""
 
 
 @aeroelastic_cmd.command("build")

@@ -254,7 +254,7 @@ def parse_planform(text: str, path: str = "<planform>") -> PlanformFile:
         msg = str(err["msg"]).removeprefix("Value error, ")
         key = _key(tuple(err["loc"]))
         if err["type"] == "extra_forbidden":
-            msg = "unknown key (the README's 'The planform file' lists the keys)"
+            msg = "unknown key (the documentation's 'Planform files' page, docs/planform.md, lists the keys)"
         elif not key and msg.startswith("surfaces.") and ": " in msg:  # a check across surfaces names its key
             key, msg = msg.split(": ", 1)
         raise InputError(msg, file=path, key=key or None) from None
