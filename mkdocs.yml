@@ -58,6 +58,10 @@ nav:
       - Feedback loops (sas): sas.md
       - The pilot's command path: command-path.md
       - Equivalent systems and frequency-domain criteria: frequency-domain.md
+      - Autopilot modes:
+          - Modes and engage logic: modelogic.md
+          - Longitudinal modes, flare, stick steering: vertical.md
+      - Pilot in the loop: pilot.md
   - The flexible airplane:
       - Elastic derivatives, divergence, reversal: flexible.md
       - Planform files: planform.md
@@ -74,6 +78,7 @@ nav:
   # "Schemas" (schemas.md) slots in here, beside the results document
   - Results contracts:
       - The results document: results.md
+      - Schemas: schemas.md
   - Methods:
       - Models and conventions: models.md
       - MIL-F-8785C verification record: mil-f-8785c-verification.md
