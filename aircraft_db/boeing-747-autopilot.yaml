@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Autopilot modes of Roskam Part II chapter 11 on "Airplane J" (Boeing 747-200), the worked
 # examples VC-24 (altitude hold), VC-26 (Mach hold) and VC-28 (automatic flare) of
-# /work/shared/reference/seed-methods.md, each a condition with its loops (tests/test_autopilot_modes.py).
+# /work/shared/reference/seed-methods.md, each a condition with its loops (tests/test_altitude_mach_hold.py, tests/test_flare.py).
 #
 # Airframe data: copied from boeing-747-roskam.yaml, with its provenance -- Roskam, "Airplane
 # Flight Dynamics and Automatic Flight Controls", Part I, Appendix B (copyrighted textbook: the
@@ -30,7 +30,7 @@
 #     ((s + 1.5)/1.5)(4/(s + 4)) (book); design gain 20.0 [OCR], read here as 20 rad of
 #     elevator per unit Mach with the sign that holds the speed (speed up -> trailing edge up):
 #     gain -20. At 20 deg/Mach the uncompensated loop would have > 30 dB of gain margin and no
-#     need of the compensator the book adds (tests/test_autopilot_modes.py).
+#     need of the compensator the book adds (tests/test_altitude_mach_hold.py, tests/test_flare.py).
 #   - VC-28 flare: U1 = 221 ft/s, 2.5 deg glideslope, touchdown 1,100 ft past the transmitter
 #     at t = 4 tau (book): tau = 1.659 s (workbench/dynamics/flare.py). The book's landing
 #     condition is the approach condition's data (sea level, U1 221 ft/s), here trimmed on the
@@ -66,6 +66,7 @@ conditions:
     trim: {alpha: 2.5 deg, gamma: 0 deg}
     sas:
       - name: altitude hold
+        autopilot_mode: altitude_hold
         input: h
         surface: elevator
         gain: 0.02 deg/ft    # K_h = -0.02 deg/ft [OCR-R]: h above the reference -> nose down
@@ -116,6 +117,7 @@ conditions:
     trim: {alpha: 2.5 deg, gamma: 0 deg}
     sas:
       - name: altitude hold
+        autopilot_mode: altitude_hold
         input: h
         surface: elevator
         gain: 0.02 deg/ft
@@ -140,6 +142,7 @@ conditions:
         gain: 0.5            # K_theta = -0.5 deg/deg (VC-22)
         actuator: 20 1/s
       - name: altitude hold
+        autopilot_mode: altitude_hold
         input: h
         target: attitude hold
         gain: -0.02 deg/ft   # chosen (the book's |K_h|): h below the reference -> theta_ref up
@@ -157,6 +160,7 @@ conditions:
     trim: {alpha: 2.4 deg, gamma: 0 deg}
     sas:
       - name: mach hold
+        autopilot_mode: mach_hold
         input: mach
         surface: elevator
         gain: -20            # rad of elevator per unit Mach (design gain 20.0 [OCR]; unit read, see the header)
@@ -209,6 +213,7 @@ conditions:
     trim: {alpha: 2.4 deg, gamma: 0 deg}
     sas:
       - name: mach hold
+        autopilot_mode: mach_hold
         input: mach
         surface: elevator
         gain: -20
@@ -233,6 +238,7 @@ conditions:
         gain: 0.5
         actuator: 20 1/s
       - name: flare coupler
+        autopilot_mode: flare
         input: hdot
         target: attitude hold
         gain: -0.1 deg/(ft/s)      # K_c = 0.1 deg/(ft/s): sinking faster than the law -> theta_ref up
@@ -289,6 +295,7 @@ conditions:
         gain: 0.5
         actuator: 20 1/s
       - name: flare coupler
+        autopilot_mode: flare
         input: hdot
         target: attitude hold
         gain: -1.0 deg/(ft/s)
