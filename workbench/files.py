@@ -16,7 +16,7 @@ from pathlib import Path
 
 from workbench.errors import WorkbenchError
 
-__all__ = ["write_atomic", "write_all", "make_folder", "cannot_write"]
+__all__ = ["write_atomic", "write_all", "make_folder", "cannot_write", "check_output"]
 
 
 def _umask() -> int:
@@ -111,3 +111,19 @@ def write_all(outputs: Sequence[tuple[str | Path, str | bytes]]) -> None:
                 f.write(_bytes(content))
         except OSError as exc:  # /dev/full, a fifo with no reader that closed
             raise cannot_write(p, exc) from None
+
+
+def check_output(path: str | None, option: str, folder: bool = False) -> None:
+    """Refuse an output that cannot be written, before anything is computed."""
+    if path is None:
+        return
+    p = Path(path)
+    if folder and p.exists() and not p.is_dir():
+        raise WorkbenchError(f"{option} {path!r}: exists and is not a folder")
+    if not folder and p.is_dir():
+        raise WorkbenchError(f"{option} {path!r}: is a folder, expected a file name")
+    base = p if folder else p.parent
+    while not base.exists() and base != base.parent:
+        base = base.parent
+    if not base.is_dir() or not os.access(base, os.W_OK | os.X_OK):
+        raise WorkbenchError(f"{option} {path!r}: cannot write in {str(base)!r}")

@@ -6,17 +6,15 @@ from __future__ import annotations
 
 import click
 
-from workbench.aircraft.database import embedded_ids, resolve_aircraft
+from workbench import api
+from workbench.aircraft.database import embedded_ids
 from workbench.errors import WorkbenchError
 from workbench.files import write_atomic
-from workbench.results.document import dumps, results_document
 
 from .common import (
     catalogue_option,
     history_option,
     history_usable,
-    load_catalogue_option,
-    read_baseline,
     record_docs,
     scheduler_option,
     where_run,
@@ -66,47 +64,23 @@ def audit_cmd(
 
     Exit 0: nothing got worse; 1: a finding regressed, became not evaluated, lost margin
     beyond the tolerance, or was removed; 2: unusable inputs (nothing is written)."""
-    from workbench.audit import regression as audit
-    from workbench.distributed import map_blocks
-
     where_run(workers, scheduler)
     names = list(aircraft) + (embedded_ids() if all_ else [])
     if not names:
         raise WorkbenchError("give one or more aircraft, or --all")
-    tol = audit.DEFAULT_TOLERANCE if tolerance is None else tolerance
     if record:
         history_usable(history_path)
-    planes = [resolve_aircraft(n) for n in names]  # every input is read before anything is written
-    ids = [ac.id for ac in planes]
-    if len(set(ids)) < len(ids):
-        raise WorkbenchError(f"aircraft given twice: {', '.join(sorted({i for i in ids if ids.count(i) > 1}))}")
-    base = read_baseline(baseline, ids, history_path)
-    cat = load_catalogue_option(catalogue_dir)
-    docs = map_blocks(_results, planes, workers=workers, scheduler=scheduler, initializer=_use, initargs=(cat,))
-    doc = audit.audit_document(base, docs, tol)
-    outputs = [
-        (json_out, lambda: dumps(doc)),
-        (junit_out, lambda: audit.junit_xml(doc)),
-        (html_out, lambda: audit.render_audit_html(doc)),
-    ]
-    texts = [(path, make()) for path, make in outputs if path]  # rendered before any file is written
-    note = record_docs(docs, "audit", history_path) if record else None
+    result = api.audit(
+        names, baseline, tolerance=tolerance, catalogue=catalogue_dir, workers=workers, scheduler=scheduler,
+        history=history_path,
+    )
+    texts = result._outputs(json_out, junit_out, html_out)  # rendered before any file is written
+    note = record_docs([r._doc for r in result.results], "audit", history_path) if record else None
     for path, text in texts:
         write_atomic(path, text)
-    click.echo(audit.console_summary(doc), nl=False)
+    click.echo(result.summary(), nl=False)
     for path, _text in texts:
         click.echo(f"wrote {path}")
     if note:
         click.echo(note)
-    return audit.exit_code(doc)
-
-
-_CATALOGUE: list = []  # the catalogue of this process's results (set once per worker)
-
-
-def _use(catalogue) -> None:
-    _CATALOGUE[:] = [catalogue]
-
-
-def _results(ac) -> dict:
-    return results_document(ac, catalogue=_CATALOGUE[0])
+    return result.exit_code

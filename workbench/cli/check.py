@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import click
 
-from workbench.aircraft.database import resolve_aircraft
-from workbench.results.document import dumps, results_document, write_json
+from workbench import api
 
-from .common import catalogue_option, history_option, history_usable, load_catalogue_option, record_docs
+from .common import catalogue_option, history_option, history_usable, record_docs
 
 
 @click.command("check")
@@ -35,21 +34,18 @@ def check_cmd(
         json_out = None
     if record:
         history_usable(history_path)
-    ac = resolve_aircraft(aircraft)
-    doc = results_document(ac, catalogue=load_catalogue_option(catalogue_dir))
+    results = api.check(aircraft, catalogue_dir)
+    doc = results._doc  # the document itself: the command only reads it
     note = record_docs([doc], "check", history_path) if record else None  # a failed record leaves no JSON behind
     if json_out:
-        write_json(doc, json_out)
-        counts: dict[str, int] = {}
-        for c in doc["conditions"]:
-            for f in c["findings"]:
-                counts[f["status"]] = counts.get(f["status"], 0) + 1
+        results.write_json(json_out)
+        counts = results.counts()
         summary = ", ".join(
             f"{counts[s]} {s}" for s in ("pass", "fail", "not-evaluated", "not-applicable") if s in counts
         )
         click.echo(f"wrote {json_out}: {len(doc['conditions'])} conditions; findings: {summary or 'none'}")
     else:
-        click.echo(dumps(doc), nl=False)
+        click.echo(results.to_json(), nl=False)
     if note:  # stdout may carry the JSON: the note goes to stderr then
         click.echo(note, err=not json_out)
     failed = sum(1 for c in doc["conditions"] for f in c["findings"] if f["status"] == "fail")

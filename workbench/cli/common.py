@@ -4,12 +4,12 @@ anything is computed, and reading a baseline."""
 
 from __future__ import annotations
 
-import os
 import sys
-from pathlib import Path
 from typing import Any
 
 import click
+
+from workbench.files import check_output
 
 __all__ = [
     "EXIT_INPUT",
@@ -25,6 +25,7 @@ __all__ = [
     "workers_option",
     "where_run",
     "check_output",
+    "progress_of",
 ]
 
 EXIT_INPUT = 2
@@ -46,11 +47,9 @@ catalogue_option = click.option(
 
 
 def load_catalogue_option(folder: str | None):
-    from pathlib import Path
+    from workbench.api import load_catalogue
 
-    from workbench.catalogue.records import load_catalogue
-
-    return load_catalogue(Path(folder) if folder else None)
+    return load_catalogue(folder)
 
 
 history_option = click.option(
@@ -84,17 +83,11 @@ def record_docs(docs: list[dict], command: str, history_path: str | None) -> str
 
 
 def read_baseline(given: str, aircraft: list[str], history_path: str | None):
-    """The audit baseline ``given``: a results JSON file, or an entry of the history."""
-    from pathlib import Path
+    """The audit baseline ``given``: a results JSON file, or an entry of the history (the
+    API's reading, :func:`workbench.api.audit`)."""
+    from workbench.api import _read_baseline
 
-    from workbench.audit import history
-    from workbench.audit import regression as audit
-
-    if Path(given).is_file() or not history.is_history_key(given):
-        return audit.load_baseline_file(given)
-    path = history_path_of(history_path)
-    picked, how = history.select(path, given, aircraft)
-    return audit.baseline_from_documents(given, how, picked, str(path))
+    return _read_baseline(given, aircraft, history_path)
 
 
 scheduler_option = click.option(
@@ -129,19 +122,14 @@ def where_run(workers: int | None, scheduler: str | None) -> str:
     return f"{workers or 1} worker(s)"
 
 
-def check_output(path: str | None, option: str, folder: bool = False) -> None:
-    """Refuse an output that cannot be written, before anything is computed."""
-    from workbench.errors import WorkbenchError
+def progress_of(bar: Any, name: str) -> Any:
+    """The API's ``progress(done, total)`` as a rich progress bar's task, added when the work
+    starts (the inputs read, the scheduler answered): an error before it leaves no bar."""
+    task: list[Any] = []
 
-    if path is None:
-        return
-    p = Path(path)
-    if folder and p.exists() and not p.is_dir():
-        raise WorkbenchError(f"{option} {path!r}: exists and is not a folder")
-    if not folder and p.is_dir():
-        raise WorkbenchError(f"{option} {path!r}: is a folder, expected a file name")
-    base = p if folder else p.parent
-    while not base.exists() and base != base.parent:
-        base = base.parent
-    if not base.is_dir() or not os.access(base, os.W_OK | os.X_OK):
-        raise WorkbenchError(f"{option} {path!r}: cannot write in {str(base)!r}")
+    def advance(n: int, total: int) -> None:
+        if not task:
+            task.append(bar.add_task(name, total=total))
+        bar.advance(task[0], n)
+
+    return advance

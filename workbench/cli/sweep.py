@@ -2,43 +2,24 @@
 
 from __future__ import annotations
 
-import os
 import re
-import time
 
 import click
 
-from workbench.aircraft.database import resolve_aircraft
-from workbench.files import write_all
+from workbench import api
 from workbench.report.typeset import quantity_text
-from workbench.results.document import dumps
-from workbench.sweep.grid import SweepError, make_grid, parse_vary, sweep_condition
-from workbench.units import UnitParseError, to_internal
 
 from .common import (
     catalogue_option,
     check_output,
     console,
-    load_catalogue_option,
+    progress_of,
     scheduler_option,
     where_run,
     workers_option,
 )
 
 __all__ = ["sweep_cmd", "given_units"]
-
-
-def _cg_ref(text: str | None, varies) -> float | None:
-    if not any(v.name == "cg" for v in varies):
-        if text is not None:
-            raise SweepError("--cg-ref: only used with --vary cg=...")
-        return None
-    if text is None:
-        raise SweepError("--vary cg: needs --cg-ref, the centre of gravity of the condition's data (fraction of cbar)")
-    try:
-        return to_internal(text, "dimensionless")
-    except UnitParseError as exc:
-        raise SweepError(f"--cg-ref {text!r}: {exc}") from None
 
 
 def given_units(varies: tuple[str, ...]) -> dict[str, str]:
@@ -138,45 +119,22 @@ def sweep_cmd(
     """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from workbench.sweep.document import sweep_document, sweep_table, table_bytes
-    from workbench.sweep.run import SweepJob, run_sweep, swept_records
-
     where = where_run(workers, scheduler)
-    grid = make_grid([parse_vary(v) for v in varies])
-    ref = _cg_ref(cg_ref, grid.varies)
     for path, option in ((json_out, "--json"), (table_out, "--table")):
         check_output(path, option)
     check_output(report_dir, "--report", folder=True)
-    if scheduler is not None:
-        from workbench.distributed import check_scheduler
-
-        check_scheduler(scheduler)  # before the progress bar: a one-line error, nothing written
-    ac = resolve_aircraft(aircraft)
-    fc = sweep_condition(ac, condition, bare, grid, ref)
-    catalogue = load_catalogue_option(catalogue_dir)
-    records, skipped = swept_records(catalogue, ac.basis)
-    job = SweepJob(ac, fc, grid, ref, tuple(records))
-    start = time.perf_counter()
     columns = (TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, disable=quiet, transient=True, console=console(stderr=True)) as bar:
-        task = bar.add_task("sweep", total=grid.size)
-        res = run_sweep(job, workers, progress=lambda n: bar.advance(task, n), scheduler=scheduler)
-    elapsed = time.perf_counter() - start
-    doc = sweep_document(job, res, catalogue, skipped)
-    outputs: list[tuple[str, str | bytes]] = []
-    if json_out:
-        outputs.append((json_out, dumps(doc)))
-    if table_out:
-        outputs.append((table_out, table_bytes(sweep_table(job, res))))
-    if report_dir:
-        from workbench.report.sweep import render_sweep_report
-
-        outputs.append((os.path.join(report_dir, f"{ac.id}-{fc.id}-sweep.html"), render_sweep_report(doc, res, job)))
-    write_all(outputs)  # everything is rendered before anything is written
-    for line in _summary(doc, given_units(varies)):
+        result = api.sweep(
+            aircraft, condition, varies, cg_ref=cg_ref, bare=bare, catalogue=catalogue_dir, workers=workers,
+            scheduler=scheduler, progress=progress_of(bar, "sweep"),
+        )
+    written = result.write(json=json_out, table=table_out, report=report_dir)
+    for line in _summary(result.document, given_units(varies)):
         click.echo(line)
+    size = result.job.grid.size
     click.echo(
-        f"evaluated in {elapsed:.2f} s ({grid.size / max(elapsed, 1e-9):,.0f} points/s, {where})", err=True
+        f"evaluated in {result.elapsed:.2f} s ({size / max(result.elapsed, 1e-9):,.0f} points/s, {where})", err=True
     )
-    for path, _c in outputs:
+    for path in written:
         click.echo(f"wrote {path}")
