@@ -40,9 +40,11 @@ if TYPE_CHECKING:  # the numerical libraries are imported when a function runs
     from workbench.uncertainty.run import UncertaintyJob
 
 __all__ = [
+    "embedded_aircraft",
     "load_aircraft",
     "load_catalogue",
     "check",
+    "write_results",
     "sweep",
     "uncertainty",
     "report",
@@ -67,6 +69,13 @@ BaselineLike = Union[str, "os.PathLike[str]", "Results", Sequence["Results"]]
 
 
 # ---------------------------------------------------------------------------- inputs
+
+
+def embedded_aircraft() -> list[str]:
+    """The ids of the embedded aircraft (what ``workbench list`` lists), sorted."""
+    from workbench.aircraft.database import embedded_ids
+
+    return embedded_ids()
 
 
 def load_aircraft(path_or_id: str | os.PathLike[str]) -> Aircraft:
@@ -242,6 +251,24 @@ def check(aircraft: AircraftLike, catalogue: CatalogueLike = None) -> Results:
     return Results(results_document(ac, catalogue=cat), ac, cat)
 
 
+def write_results(results: Results | Sequence[Results], path: str | os.PathLike[str]) -> str:
+    """Write one results document (as ``workbench check --json``) or a JSON list of several
+    (a baseline for :func:`audit` and ``workbench audit --baseline``), atomically; returns
+    the path."""
+    from workbench.files import write_atomic
+    from workbench.results.document import dumps
+
+    if isinstance(results, Results):
+        text = results.to_json()
+    else:
+        docs = [r._doc for r in results]
+        if not docs:
+            raise InputError("write_results: no results to write", file=os.fspath(path))
+        text = dumps(docs)  # a JSON list of documents: what `audit --baseline` reads
+    write_atomic(os.fspath(path), text)
+    return os.fspath(path)
+
+
 # ---------------------------------------------------------------------------- sweep
 
 
@@ -278,7 +305,7 @@ def _written(outputs: list[tuple[str, str | bytes]]) -> list[str]:
     return [p for p, _c in outputs]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Sweep:
     """The result of :func:`sweep`: the sweep document (``to_dict``), the table of points
     (``table``), the envelope report (``report_html``); ``elapsed`` is the seconds the grid's
@@ -314,6 +341,11 @@ class Sweep:
 
     def report_name(self) -> str:
         return f"{self.job.aircraft.id}-{self.job.condition.id}-sweep.html"
+
+    def __repr__(self) -> str:
+        d = self.document
+        what = f"{d['points']} points, {len(d['requirements'])} requirements"
+        return f"<Sweep {d['aircraft']} {d['condition']['id']}: {what}>"
 
     def write(
         self,
@@ -381,7 +413,7 @@ def sweep(
 # ---------------------------------------------------------------------------- uncertainty
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Uncertainty:
     """The result of :func:`uncertainty`: the uncertainty document (``to_dict``: P(Level) per
     requirement, the drivers, the pinned runs), the table of samples (``table``) and the
@@ -416,6 +448,10 @@ class Uncertainty:
 
     def report_name(self) -> str:
         return f"{self.job.aircraft.id}-{self.job.condition.id}-uncertainty.html"
+
+    def __repr__(self) -> str:
+        d = self.document
+        return f"<Uncertainty {d['aircraft']} {d['condition']}: {d['samples']} samples, seed {d['seed']}>"
 
     def write(
         self,
@@ -533,7 +569,7 @@ def _read_baseline(given: BaselineLike, aircraft: Sequence[str], history: str | 
 # ---------------------------------------------------------------------------- audit
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Audit:
     """The result of :func:`audit`: the audit document (``to_dict``), today's results of
     each aircraft (``results``), the JUnit XML, the HTML report, the console summary and the
@@ -542,6 +578,10 @@ class Audit:
 
     document: dict[str, Any]
     results: list[Results]
+
+    def __repr__(self) -> str:
+        s = self.document["summary"]
+        return f"<Audit of {len(self.results)} aircraft: {s['findings']} findings, {s['regressions']} regressions>"
 
     @property
     def exit_code(self) -> int:
@@ -644,7 +684,7 @@ def audit(
 # ---------------------------------------------------------------------------- report
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class Reports:
     """The result of :func:`report`: each aircraft's report files (``files``: html, pdf and
     handout paths, None when not asked for) and results, the index page when one was written,
@@ -655,6 +695,9 @@ class Reports:
     results: list[Results]
     index: Path | None
     pdf_errors: list[str]
+
+    def __repr__(self) -> str:
+        return f"<Reports in {self.folder}: {', '.join(r.aircraft_id for r in self.results)}>"
 
 
 #: the keys of ``report(control=...)``: the title page's document control

@@ -25,7 +25,7 @@ __all__ = [
     "workers_option",
     "where_run",
     "check_output",
-    "progress_of",
+    "ProgressBar",
 ]
 
 EXIT_INPUT = 2
@@ -122,14 +122,40 @@ def where_run(workers: int | None, scheduler: str | None) -> str:
     return f"{workers or 1} worker(s)"
 
 
-def progress_of(bar: Any, name: str) -> Any:
-    """The API's ``progress(done, total)`` as a rich progress bar's task, added when the work
-    starts (the inputs read, the scheduler answered): an error before it leaves no bar."""
-    task: list[Any] = []
+class ProgressBar:
+    """A rich progress bar that appears when the work starts: at the API's first progress call
+    (the inputs read, the scheduler answered), so an error before it prints its one line
+    alone. ``advance(n, total)`` for :func:`workbench.api.sweep` and ``uncertainty``,
+    ``done(name, total)`` for :func:`workbench.api.report`."""
 
-    def advance(n: int, total: int) -> None:
-        if not task:
-            task.append(bar.add_task(name, total=total))
-        bar.advance(task[0], n)
+    def __init__(self, *columns: Any, description: str, quiet: bool) -> None:
+        self._columns = columns
+        self._description = description
+        self._quiet = quiet
+        self._bar: Any = None
+        self._task: Any = None
 
-    return advance
+    def _started(self, total: int) -> Any:
+        if self._bar is None:
+            from rich.progress import Progress
+
+            self._bar = Progress(*self._columns, disable=self._quiet, transient=True, console=console(stderr=True))
+            self._bar.__enter__()
+            self._task = self._bar.add_task(self._description, total=total)
+        return self._task
+
+    def advance(self, n: int, total: int) -> None:
+        task = self._started(total)
+        self._bar.advance(task, n)
+
+    def done(self, name: str | None, total: int) -> None:
+        task = self._started(total)
+        if name is not None:
+            self._bar.update(task, advance=1, description=name)
+
+    def __enter__(self) -> ProgressBar:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self._bar is not None:
+            self._bar.__exit__(*exc)

@@ -10,8 +10,6 @@ sends the bytes back, and this process puts each aircraft's files in place as a 
 
 from __future__ import annotations
 
-from typing import Any
-
 import click
 
 from workbench import api
@@ -19,8 +17,8 @@ from workbench.aircraft.database import embedded_ids
 from workbench.errors import WorkbenchError
 
 from .common import (
+    ProgressBar,
     catalogue_option,
-    console,
     history_option,
     scheduler_option,
     where_run,
@@ -76,8 +74,6 @@ def report_cmd(
 ) -> None:
     """Compliance reports (HTML, PDF) of AIRCRAFT (ids or files), or of the whole database."""
 
-    from rich.progress import Progress
-
     where_run(workers, scheduler)
     fmts = tuple(f.strip() for f in formats.split(",") if f.strip())
     bad = [f for f in fmts if f not in ("html", "pdf")]
@@ -88,19 +84,11 @@ def report_cmd(
         raise WorkbenchError("give one or more aircraft, or --all")
     control = {"number": doc_number, "revision": revision, "prepared": prepared, "checked": checked,
                "approved": approved}
-    with Progress(disable=quiet, transient=True, console=console(stderr=True)) as bar:
-        task: list[Any] = []
-
-        def done(name: str | None, total: int) -> None:
-            if not task:
-                task.append(bar.add_task("reports", total=total))
-            if name is not None:
-                bar.update(task[0], advance=1, description=name)
-
+    with ProgressBar(description="reports", quiet=quiet) as bar:
         made = api.report(
             names, out_dir, formats=fmts, handout=handout, catalogue=catalogue_dir, config=config_path,
             control=control, baseline=baseline, index=True if all_ else None, workers=workers,
-            scheduler=scheduler, history=history_path, progress=done,
+            scheduler=scheduler, history=history_path, progress=bar.done,
         )
     if made.index is not None and not quiet:
         click.echo(f"wrote {made.index}")

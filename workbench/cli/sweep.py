@@ -10,10 +10,9 @@ from workbench import api
 from workbench.report.typeset import quantity_text
 
 from .common import (
+    ProgressBar,
     catalogue_option,
     check_output,
-    console,
-    progress_of,
     scheduler_option,
     where_run,
     workers_option,
@@ -117,17 +116,17 @@ def sweep_cmd(
     catalogue_dir: str | None,
 ) -> None:
     """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
 
     where = where_run(workers, scheduler)
     for path, option in ((json_out, "--json"), (table_out, "--table")):
         check_output(path, option)
     check_output(report_dir, "--report", folder=True)
     columns = (TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, disable=quiet, transient=True, console=console(stderr=True)) as bar:
+    with ProgressBar(*columns, description="sweep", quiet=quiet) as bar:
         result = api.sweep(
             aircraft, condition, varies, cg_ref=cg_ref, bare=bare, catalogue=catalogue_dir, workers=workers,
-            scheduler=scheduler, progress=progress_of(bar, "sweep"),
+            scheduler=scheduler, progress=bar.advance,
         )
     written = result.write(json=json_out, table=table_out, report=report_dir)
     for line in _summary(result.document, given_units(varies)):

@@ -10,10 +10,9 @@ import click
 from workbench import api
 
 from .common import (
+    ProgressBar,
     catalogue_option,
     check_output,
-    console,
-    progress_of,
     scheduler_option,
     where_run,
     workers_option,
@@ -74,17 +73,17 @@ def uncertainty_cmd(
     catalogue_dir: str | None,
 ) -> None:
     """Monte Carlo of AIRCRAFT's CONDITION over its uncertain inputs: P(Level) per requirement and its drivers."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
 
     where = where_run(workers, scheduler)
     for path, option in ((json_out, "--json"), (table_out, "--table")):
         check_output(path, option)
     check_output(report_dir, "--report", folder=True)
     columns = (TextColumn("samples"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*columns, disable=quiet, transient=True, console=console(stderr=True)) as bar:
+    with ProgressBar(*columns, description="samples", quiet=quiet) as bar:
         result = api.uncertainty(
             aircraft, condition, varies, samples=samples, seed=seed, catalogue=catalogue_dir, workers=workers,
-            scheduler=scheduler, progress=progress_of(bar, "samples"),
+            scheduler=scheduler, progress=bar.advance,
         )
     written = result.write(json=json_out, table=table_out, report=report_dir)
     for line in _summary(result.document):

@@ -347,8 +347,9 @@ def decode_infinities(x: Any) -> Any:
     return x
 
 
-def dumps(doc: dict[str, Any]) -> str:
-    """The JSON text: infinities as "inf" / "-inf"; a NaN is a bug and raises ValueError."""
+def dumps(doc: Any) -> str:
+    """The JSON text of a document (or a list of them): infinities as "inf" / "-inf"; a NaN is
+    a bug and raises ValueError."""
     return json.dumps(encode_infinities(doc), indent=1, ensure_ascii=False, allow_nan=False) + "\n"
 
 
