@@ -74,6 +74,13 @@ def test_findings_frame_has_every_finding_with_its_unit_and_source(aid, checked)
     assert (row.document, row.paragraph, row.table, row.page) == ("MIL-F-8785C", "3.2.2.1.2", src["table"], src["page"])
 
 
+def test_paragraphs_of_the_civil_documents_keep_their_part(checked):
+    df = checked["cessna-310"].findings_frame().drop_duplicates("requirement").set_index("requirement")
+    assert df.loc["14 CFR 23.181(b)", ["document", "paragraph"]].tolist() == ["14 CFR 23", "23.181(b)"]
+    assert df.loc["CS 23.181(b)", ["document", "paragraph"]].tolist() == ["CS-23", "23.181(b)"]
+    assert df.loc["MIL-F-8785C 3.3.1.1", "paragraph"] == "3.3.1.1"
+
+
 def test_findings_frame_numbers_are_the_documents(checked):
     r = checked["navion"]
     f = next(f for f in r.to_dict()["conditions"][0]["findings"] if f["requirement"] == "MIL-F-8785C 3.2.2.1.2")
@@ -105,7 +112,7 @@ def test_condition_modes_frame_and_display(checked):
     assert (sp["wn [rad/s]"], sp["zeta [dimensionless]"]) == (modes["short_period"]["wn"], modes["short_period"]["zeta"])
     page = c._repr_html_()
     for name in modes:
-        assert f"<td style=\"padding:1px 6px;text-align:left;border-bottom:1px solid #ddd\">{name}</td>" in page
+        assert f">{name}</td>" in page
     assert f"{modes['short_period']['wn']:.4g}" in page and "wn [rad/s]" in page
     with pytest.raises(InputError, match="no condition 'cruise'"):
         checked["navion"].condition("cruise")
@@ -121,6 +128,8 @@ def test_repr_html_is_the_compliance_matrix(aid, checked):
     for f in shown:
         assert html.escape(f["requirement"]) in page
     assert page.count(">pass</span>") == sum(1 for f in shown if f["status"] == "pass")
+    graded = [f for f in shown if f["grading"] == "levels" and f["status"] in ("pass", "fail")]
+    assert page.count("(req. ") == sum(1 for f in graded if f["required_level"] is not None) > 5
     hidden = sum(1 for c in r.to_dict()["conditions"] for f in c["findings"] if f["status"] == "not-applicable")
     assert f"{hidden} not applicable" in page
     # the margin in the metric's unit, signed, with the unit

@@ -64,10 +64,22 @@ def where_printed(catalogue: Catalogue | None, requirement: str) -> dict[str, An
         return out
     src = rec.source
     doc = src.document or requirement.split(" ")[0]
-    # the paragraph is the record id without its document (as the report's provenance reads it)
-    paragraph = requirement[len(doc):].strip() if requirement.startswith(doc) else requirement
-    out.update(document=doc, paragraph=paragraph or None, table=src.table, figure=src.figure, page=src.page)
+    out.update(document=doc, paragraph=_paragraph(requirement, doc), table=src.table, figure=src.figure,
+               page=src.page)
     return out
+
+
+def _paragraph(requirement: str, document: str) -> str | None:
+    """The paragraph of a record id: the id without its document ("MIL-F-8785C 3.2.1.1" ->
+    "3.2.1.1"); a section numbered from the document's part keeps the part ("14 CFR
+    23.143(c)" -> "23.143(c)", "CS 23.181(b)" of the document CS-23 likewise)."""
+    for prefix in (document, document.replace("-", " ")):
+        if requirement.startswith(prefix):
+            rest = requirement[len(prefix):]
+            if rest.startswith("."):  # the part number belongs to the section number
+                return prefix.split()[-1].split("-")[-1] + rest
+            return rest.strip() or None
+    return requirement
 
 
 def _finding_rows(doc: dict[str, Any], catalogue: Catalogue | None) -> list[dict[str, Any]]:
@@ -147,9 +159,16 @@ _TABLE = 'style="border-collapse:collapse;font-size:90%"'
 _CELL = 'style="padding:1px 6px;text-align:left;border-bottom:1px solid #ddd"'
 
 
-def _table(caption: str, head: list[str], rows: list[list[str]]) -> str:
+_NOWRAP = 'style="padding:1px 6px;text-align:left;border-bottom:1px solid #ddd;white-space:nowrap"'
+
+
+def _table(caption: str, head: list[str], rows: list[list[str]], wrap: tuple[int, ...] = ()) -> str:
+    """An HTML table; the columns ``wrap`` may wrap (long texts), the others stay on a line."""
     th = "".join(f"<th {_CELL}>{html.escape(h)}</th>" for h in head)
-    body = "".join("<tr>" + "".join(f"<td {_CELL}>{c}</td>" for c in r) + "</tr>" for r in rows)
+    body = "".join(
+        "<tr>" + "".join(f"<td {_CELL if k in wrap else _NOWRAP}>{c}</td>" for k, c in enumerate(r)) + "</tr>"
+        for r in rows
+    )
     return f"<table {_TABLE}><caption style=\"text-align:left\">{caption}</caption><tr>{th}</tr>{body}</table>"
 
 
@@ -168,7 +187,7 @@ def compliance_html(doc: dict[str, Any], catalogue: Catalogue | None = None) -> 
             x for x in (r["paragraph"], r["table"] and f"table {r['table']}", r["figure"] and f"figure {r['figure']}")
             if x
         )
-        if r["grading"] == "levels":
+        if r["grading"] == "levels" and r["status"] in ("pass", "fail"):
             level = f"{r['level'] if r['level'] is not None else 'worse than 3'}"
             level += f" (req. {r['required_level']})" if r["required_level"] is not None else ""
         else:
@@ -185,7 +204,7 @@ def compliance_html(doc: dict[str, Any], catalogue: Catalogue | None = None) -> 
         f"{len(rows)} findings" + (f", {skipped} not applicable (not listed)" if skipped else "")
     )
     head = ["condition", "requirement", "document", "paragraph / table", "page", "status", "Level", "margin"]
-    return _table(caption, head, rows)
+    return _table(caption, head, rows, wrap=(1, 3))
 
 
 def modes_html(condition: dict[str, Any], aircraft: str = "") -> str:
