@@ -219,6 +219,8 @@ def test_bad_input_raises_input_error_naming_the_file(tmp_path):
         workbench.load_aircraft("navio")
     with pytest.raises(InputError, match="no condition|condition"):
         workbench.sweep("navion", "no-such-condition", "speed=120ft/s:260ft/s:3")
+    with pytest.raises(InputError, match="speed=fast"):  # a bad grid is bad input too
+        workbench.sweep("navion", "nominal-ND", "speed=fast")
     with pytest.raises(InputError, match="formats"):
         workbench.report("navion", tmp_path / "out", formats=("docx",))
     assert not (tmp_path / "out").exists()  # nothing written

@@ -11,9 +11,11 @@ every other module and name of the package is internal and may change between ve
 >>> results.findings_frame()        # one row per finding, with the unit of its numbers
 >>> results                         # in Jupyter: the compliance matrix
 
-Bad input (a missing file, an unknown key, an unknown condition) raises
+Bad input (a missing file, an unknown key, an unknown condition, a bad grid) raises
 :class:`workbench.errors.InputError` with a one-line message naming the file, condition and
-key; the command line prints that line and exits with code 2.
+key; the command line prints that line and exits with code 2. Other failures the user can
+act on (an output that cannot be written, an unreachable scheduler, a missing PDF engine)
+are its base class :class:`workbench.errors.WorkbenchError`, with the same one-line message.
 """
 
 from __future__ import annotations
@@ -669,7 +671,7 @@ def audit(
         raise InputError("give one or more aircraft")
     ids = [ac.id for ac in planes]
     if len(set(ids)) < len(ids):
-        raise WorkbenchError(f"aircraft given twice: {', '.join(sorted({i for i in ids if ids.count(i) > 1}))}")
+        raise InputError(f"aircraft given twice: {', '.join(sorted({i for i in ids if ids.count(i) > 1}))}")
     base = _read_baseline(baseline, ids, history)
     cat = _catalogue(catalogue)
     if scheduler is not None and workers != 1:

@@ -66,7 +66,7 @@ from workbench.aircraft.atmosphere import isa
 from workbench.aircraft.loader import Aircraft, FlightCondition
 from workbench.dynamics.flexible import apply_increments, elastic_derivatives, increments, is_elastic
 from workbench.dynamics.points import Points
-from workbench.errors import InputError, WorkbenchError
+from workbench.errors import InputError
 from workbench.units import UnitParseError, to_internal
 
 __all__ = ["Vary", "SweepError", "parse_vary", "Grid", "make_grid", "Points", "points", "VARY_UNITS", "sweep_condition"]
@@ -76,8 +76,8 @@ VARY_UNITS = {"speed": "ft/s", "altitude": "ft", "weight": "lbf", "cg": "dimensi
 MAX_POINTS = 500_000  # about 2.3 kB of results per point are kept for the document and the table
 
 
-class SweepError(WorkbenchError):
-    """A bad sweep specification (one line, exit 2)."""
+class SweepError(InputError):
+    """A bad sweep specification (one line, exit 2): bad input, as the API raises it."""
 
 
 @dataclass(frozen=True)
