@@ -178,6 +178,12 @@ class Results:
         return str(self._doc["aircraft"])
 
     @property
+    def document(self) -> dict[str, Any]:
+        """The results document itself, as :class:`Sweep` and the others hold theirs (read it;
+        :meth:`to_dict` gives a copy to change)."""
+        return self._doc
+
+    @property
     def conditions(self) -> list[ConditionResults]:
         """The conditions, in the file's order."""
         return [ConditionResults(c, self.aircraft_id, self.catalogue) for c in self._doc["conditions"]]
@@ -263,7 +269,7 @@ def write_results(results: Results | Sequence[Results], path: str | os.PathLike[
     if isinstance(results, Results):
         text = results.to_json()
     else:
-        docs = [r._doc for r in results]
+        docs = [r.document for r in results]
         if not docs:
             raise InputError("write_results: no results to write", file=os.fspath(path))
         text = dumps(docs)  # a JSON list of documents: what `audit --baseline` reads
@@ -553,7 +559,7 @@ def _read_baseline(given: BaselineLike, aircraft: Sequence[str], history: str | 
             raise InputError("baseline: give a results file, a history entry, or one or more Results")
         out: dict[str, dict[str, Any]] = {}
         for r in docs:
-            doc = json.loads(dumps(r._doc))  # as a file written by `check --json` reads back
+            doc = json.loads(dumps(r.document))  # as a file written by `check --json` reads back
             audit.validate_results(doc, f"baseline {r.aircraft_id}")
             if doc["aircraft"] in out:
                 raise InputError(f"aircraft {doc['aircraft']!r} appears twice", file="baseline")

@@ -75,7 +75,7 @@ def audit_cmd(
         history=history_path,
     )
     texts = result._outputs(json_out, junit_out, html_out)  # rendered before any file is written
-    note = record_docs([r._doc for r in result.results], "audit", history_path) if record else None
+    note = record_docs([r.document for r in result.results], "audit", history_path) if record else None
     for path, text in texts:
         write_atomic(path, text)
     click.echo(result.summary(), nl=False)

@@ -35,7 +35,7 @@ def check_cmd(
     if record:
         history_usable(history_path)
     results = api.check(aircraft, catalogue_dir)
-    doc = results._doc  # the document itself: the command only reads it
+    doc = results.document
     note = record_docs([doc], "check", history_path) if record else None  # a failed record leaves no JSON behind
     if json_out:
         results.write_json(json_out)
