@@ -87,5 +87,6 @@ nav:
       - Validation suite: validation.md
       - Tests and benchmarks: tests.md
   # "API" (api.md) slots in here, before the reference generated from the docstrings
+  - Python API: api.md
   - Python reference: reference.md
   - Architecture: architecture.md
