@@ -68,7 +68,7 @@ conditions:
     # E&R's stability axes need no trim alpha for the dynamics (theta0 = 0 as printed); the
     # body-axis value is taken from CR-2144 FC9 for the body bank angle only.
     trim: {alpha: {value: 4.6 deg, estimated: "CR-2144 FC9 body-axis trim alpha"}, gamma: 0 deg}
-    aero:
+    aero: &cruise_aero   # the digital condition below reads the same derivatives (a YAML alias)
       CL: 0.6541           # computed: W/(qbar S) = 2.83176e6 / (8472.5 * 511) (E&R C_w0)
       CD: 0.043            # C_D0 as printed
       CL_alpha: 4.877      # -C_zalpha - CD = 4.9200 - 0.043
@@ -102,3 +102,32 @@ conditions:
       CY_dr: 0.1146
       Cl_dr: 6.976e-3
       Cn_dr: -0.1257
+
+  # The same airplane and point with the yaw damper implemented digitally: the gyro signal
+  # (through the same washout) sampled every 0.5 s and the rudder command held between
+  # samples (zero-order hold). 2 Hz is a deliberately slow rate, chosen so that the effect of
+  # sampling shows in the report (Roskam Part II ch. 12: "for high sampling rates digital
+  # systems behave almost like analog systems"); like the loop values above it is a
+  # representative choice, not Boeing's. The report shows the sampled step response beside the
+  # continuous one, the w' Bode plot and the sample periods at which the Dutch roll damping
+  # halves and the loop goes unstable.
+  - id: cruise-40kft-digital
+    description: as cruise-40kft, the yaw damper sampled every 0.5 s (ZOH)
+    source: Etkin & Reid 3rd ed., 747 example (via aircraft-data.md 3.2a); loop values representative
+    phase: CR
+    altitude: 40000 ft
+    speed: 235.9 m/s
+    mach: 0.8
+    qbar: 8472.5 Pa
+    weight: 2.83176e6 N
+    inertia: {axes: stability, Ixx: 0.247e8 kg*m^2, Iyy: 0.449e8 kg*m^2, Izz: 0.673e8 kg*m^2, Ixz: -0.212e7 kg*m^2}
+    trim: {alpha: {value: 4.6 deg, estimated: "CR-2144 FC9 body-axis trim alpha"}, gamma: 0 deg}
+    aero: *cruise_aero
+    sas:
+      - name: yaw damper
+        input: r
+        surface: rudder
+        gain: 1.5
+        washout: 3 s
+        actuator: 10 1/s
+        sample_period: 0.5 s

@@ -14,6 +14,24 @@ root is stable), the steady-state error 1 − y_ss; and, where the loop's filter
 unchanged (H(0) = 1, unity feedback), the system type and error constants of the loop
 transfer function L = −gain·H·actuator·G (sas.error_constants), whose e_ss = 1/(1 + K_P)
 (type 0) or 0 (type ≥ 1) must equal 1 − y_ss.
+
+**Digital loops** (``sample_period: T``, zero-order hold): the step response is that of the
+sampled closed loop (:func:`workbench.dynamics.digital.sampled_reference_system`) at the sample
+instants t = nT, with the continuous output between the samples (``intersample``) when the
+window holds few enough samples to draw it; the metrics read the samples (``control.step_info``
+on the sampled sequence: times are multiples of T), the steady state is the sampled loop's DC
+gain (z = 1), the error constants those of the pulse transfer function L(z)
+(:func:`workbench.dynamics.digital.pulse_error_constants`). :func:`time_responses` gives a
+digital loop's ``step`` beside ``step_continuous``, the same loops analog (the effect of
+sampling), and the same for the ramps.
+
+**Ramp responses** (:func:`ramp_summary`): a unit ramp of the reference, r(t) = t (one unit
+of the input per second), the tracking error e = r − y. With T_cl the closed loop from the
+reference: when T_cl(0) ≠ 1 (type 0, or a filter that does not pass DC) the error grows without
+bound, at (1 − T_cl(0)) per second; otherwise it tends to the velocity lag
+e_ss = lim (1 − T_cl(s))/s = c A⁻² b (analog; digital: T c (I − A)⁻² b). Where the loop is
+unity feedback (H(s) ≡ 1: no sensor, washout, lead, lag, compensator or delay, not ``h``) that is
+the error-constant value 1/K_V (type 1; type 0: grows, type ≥ 2: 0).
 """
 
 from __future__ import annotations
@@ -24,16 +42,20 @@ from typing import TYPE_CHECKING, Any
 import control
 import numpy as np
 
+from workbench.dynamics.digital import intersample_response, pulse_error_constants, sampled_reference_system
 from workbench.dynamics.sas import Loop, broken_loop, element_tf, error_constants, open_loop
 
 if TYPE_CHECKING:
     from workbench.dynamics.linear_model import LinearModel
 
-__all__ = ["reference_system", "step_summary", "time_grid", "SIGNAL_UNITS"]
+__all__ = ["reference_system", "step_summary", "ramp_summary", "time_responses", "time_grid", "SIGNAL_UNITS"]
 
 N_SIM = 4001  # simulation samples (step_info resolution: t_final / 4000)
 N_KEEP = 401  # samples kept in the results for the chart
 T_MIN, T_MAX = 5.0, 3000.0  # s
+MAX_SAMPLES = 20000  # a digital loop's window, in samples (longer windows are cut: the note says so)
+KEEP_SAMPLES = 1001  # samples kept in the results (every k-th beyond)
+INTERSAMPLE_SAMPLES, INTERSAMPLE_SUB = 200, 10  # the output between the samples: over the first 200, 10 sub-steps each
 #: the unit of each loop input signal (and of its reference)
 SIGNAL_UNITS = {"u": "ft/s", "alpha": "rad", "theta": "rad", "beta": "rad", "phi": "rad",
                 "q": "rad/s", "p": "rad/s", "r": "rad/s", "nz": "g", "h": "ft"}
@@ -82,17 +104,28 @@ def _q(value: float | None, unit: str) -> dict[str, Any]:
     return {"value": None if value is None or math.isnan(value) else float(value), "unit": unit}
 
 
+def _unity_feedback(lp: Loop) -> bool:
+    """H(s) ≡ 1: the loop's error is r − y itself (the textbook's unity feedback)."""
+    h = element_tf(lp)
+    return lp.input != "h" and h.num[0][0].size == 1 and h.den[0][0].size == 1 and h.num[0][0][0] == h.den[0][0][0]
+
+
 def _error_constants(model: LinearModel, loops: list[Loop], index: int) -> dict[str, Any]:
-    """Type and K_P, K_V, K_A of L = -gain·(u_k -> y_k) when H(0) = 1 (unity feedback at DC)."""
+    """Type and K_P, K_V, K_A of L = -gain·(u_k -> y_k) when H(0) = 1 (unity feedback at DC);
+    of the pulse transfer function L(z) when the loops are sampled."""
     lp = loops[index]
     h0 = control.dcgain(element_tf(lp)) if lp.input != "h" else math.inf
     if not (math.isfinite(h0) and abs(h0 - 1.0) < 1e-12):
         return {"applies": False, "note": "the loop's filter H(s) does not pass DC unchanged (washout or altimeter)"}
-    tf = control.ss2tf(-lp.gain * broken_loop(model, loops, index).sys)
+    bl = broken_loop(model, loops, index)
+    tf = control.ss2tf(-lp.gain * bl.sys)
     num, den = (np.asarray(x[0][0], dtype=float) for x in (tf.num, tf.den))
-    num = np.where(np.abs(num) < 1e-10 * np.max(np.abs(num)), 0.0, num)
-    den = np.where(np.abs(den) < 1e-10 * np.max(np.abs(den)), 0.0, den)
-    ec = error_constants(list(num), list(den))
+    if bl.T is not None:  # z plane: poles at z = 1 are the free integrators
+        ec = pulse_error_constants(num, den, bl.T)
+    else:
+        num = np.where(np.abs(num) < 1e-10 * np.max(np.abs(num)), 0.0, num)
+        den = np.where(np.abs(den) < 1e-10 * np.max(np.abs(den)), 0.0, den)
+        ec = error_constants(list(num), list(den))
     kind = int(ec["type"])
     e_ss = 1.0 / (1.0 + ec["K_P"]) if kind == 0 else 0.0
     u = SIGNAL_UNITS[lp.input]
@@ -103,7 +136,9 @@ def _error_constants(model: LinearModel, loops: list[Loop], index: int) -> dict[
         "K_V": _q(ec["K_V"], "1/s"),
         "K_A": _q(ec["K_A"], "1/s^2"),
         "step_error": _q(e_ss, u),
-        "note": "of L = -gain*H*actuator*G (negative-feedback form); \"inf\" where infinite",
+        "note": ("of the pulse transfer function L(z) = -gain*H*actuator*G sampled (ZOH): K_P = L(1), "
+                 "K_V = lim (z-1) L(z)/T, K_A = lim (z-1)^2 L(z)/T^2" if bl.T is not None else
+                 "of L = -gain*H*actuator*G (negative-feedback form)") + "; \"inf\" where infinite",
     }
 
 
@@ -135,8 +170,8 @@ def step_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str,
             "injection": "surface = gain * (H(s) * y - y_ref); other loops closed"}
     if lp.target is not None:  # a cascade's outer loop: its output is the target loop's reference
         head["injection"] = f"reference of {lp.target} = gain * (H(s) * y - y_ref); other loops closed"
-    if any(x.sample_period is not None for x in loops):
-        return {**head, "evaluated": False, "note": "digital loop: the step response is not computed"}
+    if lp.sample_period is not None:
+        return _digital_step(model, loops, index, head)
     sys = reference_system(model, loops, index)
     poles = np.linalg.eigvals(np.asarray(sys.A))
     if max(poles.real) >= 0.0:
@@ -165,3 +200,155 @@ def step_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str,
         "time": {"value": [float(x) for x in t[keep]], "unit": "s"},
         "response": {"value": [float(x) for x in y[keep]], "unit": unit},
     }
+
+
+# ------------------------------------------------------------------ digital loops
+
+
+def _samples(T: float, poles_z: np.ndarray) -> tuple[np.ndarray, str | None]:
+    """The sample instants of a digital loop's window: the analog rule (time_grid) on the
+    s-plane roots ln z / T, a whole number of samples, at most MAX_SAMPLES."""
+    s = np.log(np.maximum(np.abs(poles_z), 1e-300)) / T + 1j * np.angle(poles_z) / T
+    t_final = float(time_grid(s)[-1])
+    n = max(int(math.ceil(t_final / T - 1e-9)), 10)
+    note = None
+    if n > MAX_SAMPLES:
+        note = f"window cut to {MAX_SAMPLES} samples ({MAX_SAMPLES * T:g} s) of the {t_final:g} s the slowest root asks"
+        n = MAX_SAMPLES
+    return np.arange(n + 1) * T, note
+
+
+def _keep(t: np.ndarray, *ys: np.ndarray) -> tuple[list[float], ...]:
+    step = max(1, int(math.ceil((len(t) - 1) / (KEEP_SAMPLES - 1))))
+    return tuple([float(v) for v in x[::step]] for x in (t, *ys))
+
+
+def _digital_step(model: LinearModel, loops: list[Loop], index: int, head: dict[str, Any]) -> dict[str, Any]:
+    lp = loops[index]
+    T = float(lp.sample_period)  # type: ignore[arg-type]
+    unit = SIGNAL_UNITS[lp.input]
+    head = {**head, "sampled": True, "sample_period": {"value": T, "unit": "s"},
+            "injection": head["injection"] + f"; sampled every {T:g} s, commands held (ZOH)"}
+    sysd = sampled_reference_system(model, loops, index, T)
+    z = np.linalg.eigvals(np.asarray(sysd.A))
+    if z.size and max(abs(z)) >= 1.0:
+        return {**head, "evaluated": False, "note": "the sampled closed loop is not stable (|z| >= 1): no steady state"}
+    t, cut = _samples(T, z)
+    A, b, c, d = _arrays(sysd)
+    y_ss = float((c @ np.linalg.solve(np.eye(A.shape[0]) - A, b) + d)[0, 0]) if A.size else float(d[0, 0])
+    y = np.asarray(control.step_response(sysd, timepts=t).outputs, dtype=float).reshape(-1)
+    s_roots = np.log(np.maximum(np.abs(z), 1e-300)) / T
+    unmet = _unmeasurable(y, y_ss, float(t[-1]), s_roots.astype(complex))
+    if unmet:
+        return {**head, "evaluated": False, "note": unmet}
+    info = control.step_info(y, timepts=t, final_output=y_ss)
+    ts, ys = _keep(t, y)
+    out = {
+        **head,
+        "evaluated": True,
+        "rise_time": _q(info["RiseTime"], "s"),
+        "settling_time": _q(info["SettlingTime"], "s"),
+        "settling_threshold": {"value": 2.0, "unit": "%"},
+        "overshoot": _q(info["Overshoot"], "%"),
+        "peak": {**_q(info["Peak"], unit), "note": "absolute peak value at the samples, max |y(nT)|"},
+        "peak_time": _q(info["PeakTime"], "s"),
+        "steady_state_value": _q(y_ss, unit),
+        "steady_state_error": _q(1.0 - y_ss, unit),
+        "error_constants": _error_constants(model, loops, index),
+        "time": {"value": ts, "unit": "s", "note": "the sample instants nT" + (
+            "" if len(ts) == len(t) else f" (every {int(round((ts[1] - ts[0]) / T))}-th sample kept)")},
+        "response": {"value": ys, "unit": unit},
+        "metrics_note": "read on the samples: times are multiples of the sample period",
+    }
+    if cut:
+        out["window_note"] = cut
+    n = min(len(t) - 1, INTERSAMPLE_SAMPLES)
+    ti, yi = intersample_response(model, loops, index, T, np.ones(n), INTERSAMPLE_SUB)
+    out["intersample"] = {
+        "time": {"value": [float(x) for x in ti], "unit": "s"},
+        "response": {"value": [float(x) for x in yi], "unit": unit},
+        "note": f"the continuous output between the samples over the first {n} samples ({n * T:g} s; "
+        f"{INTERSAMPLE_SUB} sub-steps per sample, the command held)",
+    }
+    return out
+
+
+# ------------------------------------------------------------------ ramps
+
+
+def ramp_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str, Any]:
+    """The loop's closed-loop response to a unit ramp of its reference, r(t) = t (units/s),
+    the tracking error e = r - y and its steady state against the error constants."""
+    lp = loops[index]
+    unit = SIGNAL_UNITS[lp.input]
+    T = lp.sample_period
+    head: dict[str, Any] = {"reference": {"value": 1.0, "unit": f"{unit}/s", "note": "r(t) = t · 1 " + unit + "/s"},
+                            "output": lp.input, "error": "e = r - y"}
+    if T is not None:
+        head.update({"sampled": True, "sample_period": {"value": T, "unit": "s"}})
+        sys = sampled_reference_system(model, loops, index, T)
+        z = np.linalg.eigvals(np.asarray(sys.A))
+        if z.size and max(abs(z)) >= 1.0:
+            return {**head, "evaluated": False, "note": "the sampled closed loop is not stable (|z| >= 1)"}
+        t, _cut = _samples(T, z)
+    else:
+        sys = reference_system(model, loops, index)
+        poles = np.linalg.eigvals(np.asarray(sys.A))
+        if poles.size and max(poles.real) >= 0.0:
+            return {**head, "evaluated": False, "note": "the closed loop is not stable: no steady state"}
+        t = time_grid(poles)
+    A, b, c, d = _arrays(sys)
+    n = A.shape[0]
+    y = np.asarray(control.forced_response(sys, timepts=t, inputs=t).outputs, dtype=float).reshape(-1)
+    err = t - y
+    if T is None:
+        dc = float((d - c @ np.linalg.solve(A, b))[0, 0])
+    else:
+        dc = float((c @ np.linalg.solve(np.eye(n) - A, b) + d)[0, 0])
+    if abs(dc - 1.0) > 1e-9:
+        e_ss = math.inf if dc < 1.0 else -math.inf
+        growth = _q(1.0 - dc, f"{unit}/s")
+        kind_note = f"T_cl(0) = {dc:.6g} (not 1): the error grows without bound at (1 - T_cl(0)) per second"
+    else:
+        if T is None:
+            e_ss = float((c @ np.linalg.solve(A, np.linalg.solve(A, b)))[0, 0])
+        else:
+            e_ss = T * float((c @ np.linalg.solve(np.eye(n) - A, np.linalg.solve(np.eye(n) - A, b)))[0, 0])
+        growth = _q(0.0, f"{unit}/s")
+        kind_note = "T_cl(0) = 1: the error tends to the velocity lag lim (1 - T_cl)/s"
+    ec = _error_constants(model, loops, index)
+    if ec["applies"] and _unity_feedback(lp):
+        kind = ec["type"]
+        kv = ec["K_V"]["value"]
+        by_constant = math.inf if kind == 0 else (1.0 / kv if kind == 1 else 0.0)
+        constant = {"applies": True, "type": kind, "K_V": ec["K_V"], "value": _q(by_constant, unit),
+                    "note": "1/K_V (type 0: grows; type 2 and above: 0); unity feedback, H(s) = 1"}
+    else:
+        constant = {"applies": False,
+                    "note": "1/K_V is the ramp error of unity feedback only: this loop's H(s) is not 1"}
+    if T is not None:
+        ts, ys, es = _keep(t, y, err)
+    else:
+        ts, ys, es = ([float(v) for v in x[:: (N_SIM - 1) // (N_KEEP - 1)]] for x in (t, y, err))
+    return {
+        **head,
+        "evaluated": True,
+        "steady_state_error": {**_q(e_ss, unit), "note": kind_note},
+        "error_growth_rate": growth,
+        "final_error": {**_q(float(err[-1]), unit), "note": f"simulated, at t = {t[-1]:g} s"},
+        "error_constant": constant,
+        "time": {"value": ts, "unit": "s"},
+        "response": {"value": ys, "unit": unit},
+        "tracking_error": {"value": es, "unit": unit},
+    }
+
+
+def time_responses(model: LinearModel, loops: list[Loop], index: int) -> dict[str, Any]:
+    """The loop's ``step`` and ``ramp``; a digital loop's also as the same loops analog
+    (``step_continuous``, ``ramp_continuous``) beside them."""
+    out = {"step": step_summary(model, loops, index), "ramp": ramp_summary(model, loops, index)}
+    if loops[index].sample_period is not None:
+        analog = [x.model_copy(update={"sample_period": None}) for x in loops]
+        out["step_continuous"] = step_summary(model, analog, index)
+        out["ramp_continuous"] = ramp_summary(model, analog, index)
+    return out

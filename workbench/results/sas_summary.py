@@ -3,7 +3,9 @@
 For each loop (computation only, in internal units with unit strings): its definition, the
 gain and phase margins at the nominal gain (control.stability_margins), the Bode data of the
 loop transfer function, the root-locus asymptotes, the sample period at which the loop,
-implemented digitally with a zero-order hold, goes unstable, and — for the requirement that
+implemented digitally with a zero-order hold, goes unstable and the one at which its dominant
+root's damping has halved (digital_summary.py), the step and ramp responses (a digital loop's
+beside its continuous counterpart), a sampled loop's w′-plane Bode data, and — for the requirement that
 grades the loop's mode (the first evaluated finding on it, e.g. MIL-F-8785C 3.3.1.1 for a
 yaw damper) — the gain study of gain_study.py: Level ranges, the smallest Level-1 gain and the
 root locus. The report draws these numbers and computes none.
@@ -18,9 +20,10 @@ import numpy as np
 
 from workbench.catalogue.records import Catalogue
 from workbench.dynamics.sas import Loop, broken_loop, critical_sample_period, loop_margins
-from workbench.dynamics.step import step_summary
+from workbench.dynamics.step import time_responses
 from workbench.dynamics.transfer import _trim
 from workbench.modes.analysis import ConditionAnalysis
+from workbench.results.digital_summary import damping_halving_entry, w_plane_bode
 from workbench.results.gain_study import NO_DEFAULT_RANGE, _loop_dict, _margins, gain_study
 
 __all__ = ["loop_summaries", "governing_finding"]
@@ -116,10 +119,13 @@ def loop_summaries(
                 "note": "smallest zero-order-hold sample period (all loops of the axis sampled) that "
                 "makes the closed loop unstable" + ("" if t_crit is not None else ": none up to 2 s"),
             },
+            "damping_halving_period": damping_halving_entry(model, analog),
             "study": _study(ca, loop, governing_finding(loop, findings), catalogue) if loop.gain != 0 else None,
             "nominal_poles": {"value": _sorted_roots(np.linalg.eigvals(aug.model.A)), "unit": "1/s"},
-            "step": step_summary(model, axis_loops, axis_loops.index(loop)),
+            **time_responses(model, axis_loops, axis_loops.index(loop)),  # step, ramp (digital: and continuous)
         }
+        if bl.T is not None:
+            d["w_plane_bode"] = w_plane_bode(bl, loop.gain)
         if loop.gain == 0:  # `check` has no --range: the study is left out, with the reason
             d["study_note"] = NO_DEFAULT_RANGE + "; `workbench gain ... --range LO:HI` studies it"
         if aug.sample_period is not None:
