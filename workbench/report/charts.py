@@ -37,6 +37,8 @@ __all__ = [
     "root_locus_chart",
     "bode_chart",
     "step_chart",
+    "digital_step_chart",
+    "w_plane_bode_chart",
     "plane_chart",
     "fit_chart",
     "pilot_bode_chart",
@@ -532,6 +534,74 @@ def step_chart(loop: dict[str, Any], title: str) -> Figure:
     ax.set_xlim(0, t[-1])
     ax.grid(True, color="#ddd", lw=0.5)
     ax.legend(loc="best", fontsize=7)
+    return fig
+
+
+def digital_step_chart(loop: dict[str, Any], title: str) -> Figure:
+    """A sampled loop's unit-step response at the sample instants (markers on the held
+    staircase) and between them, beside the same loop analog (``step_continuous``): the whole
+    window (left) and the first samples, where the intersample output is drawn (right)."""
+    st, sc = loop["step"], loop["step_continuous"]
+    unit = st["response"]["unit"]
+    T = st["sample_period"]["value"]
+    fig, (ax, az) = plt.subplots(1, 2, figsize=(9.6, 3.4), gridspec_kw={"width_ratios": [1.0, 1.0]})
+    inter = st.get("intersample")
+    t_zoom = inter["time"]["value"][-1] if inter else min(st["time"]["value"][-1], 40 * T)
+    for a, zoom in ((ax, False), (az, True)):
+        if sc.get("evaluated"):
+            a.plot(sc["time"]["value"], sc["response"]["value"], color="#888", lw=1.4,
+                   label="continuous (analog) loop")
+        ts, ys = st["time"]["value"], st["response"]["value"]
+        if zoom:
+            keep = [i for i, x in enumerate(ts) if x <= t_zoom + 1e-9]
+            ts, ys = [ts[i] for i in keep], [ys[i] for i in keep]
+            if inter:
+                a.plot(inter["time"]["value"], inter["response"]["value"], color="#1f3a93", lw=1.0,
+                       label="sampled loop, between the samples")
+        a.plot(ts, ys, color="#1f3a93", ls="none", marker="o", markersize=2.5 if not zoom else 3.5,
+               label=f"sampled loop at t = nT (T = {T:g} s)")
+        yss = st["steady_state_value"]["value"]
+        a.axhline(yss, color="#c0392b", lw=1.0, ls="--", label=f"steady state {yss:.4g} {unit}")
+        a.set_xlabel("time  [s]")
+        a.grid(True, color="#ddd", lw=0.5)
+        a.set_xlim(0, t_zoom if zoom else st["time"]["value"][-1])
+    ax.set_ylabel(f"{st['output']}  [{unit}]")
+    ax.set_title(title)
+    az.set_title(f"first {t_zoom:g} s")
+    az.legend(loc="best", fontsize=7)
+    return fig
+
+
+def w_plane_bode_chart(loop: dict[str, Any], title: str) -> Figure:
+    """The w′-plane Bode plot of a sampled loop, L(jν), with its margins marked."""
+    wb = loop["w_plane_bode"]
+    nu = wb["frequency"]["value"]
+    fig, (am, ap) = plt.subplots(2, 1, figsize=(5.6, 4.6), sharex=True)
+    am.semilogx(nu, wb["magnitude"]["value"], color="#1f3a93", lw=1.4)
+    ap.semilogx(nu, wb["phase"]["value"], color="#1f3a93", lw=1.4)
+    am.axhline(0.0, color="#999", lw=0.8, ls=":")
+    mg = wb["margins"]
+    if mg["gain_crossover"]["value"] is not None:
+        v = mg["gain_crossover"]["value"]
+        am.axvline(v, color="#1a7f37", lw=0.8, ls="--",
+                   label=f"PM {mg['phase_margin']['value']:.3g} deg at ν = {v:.3g} rad/s")
+    else:
+        am.plot([], [], color="#1a7f37", label="no gain crossover")
+    if mg["phase_crossover"]["value"] is not None:
+        v = mg["phase_crossover"]["value"]
+        ap.axvline(v, color="#c0392b", lw=0.8, ls="--", label=f"GM {mg['gain_margin']['value']:.3g} dB at ν = {v:.3g} rad/s")
+    else:
+        ap.plot([], [], color="#c0392b", label="GM: no phase crossover")
+    T = wb["sample_period"]["value"]
+    for a in (am, ap):
+        a.axvline(2.0 / T, color="#999", lw=0.8, ls=":")
+        a.grid(True, color="#eee", lw=0.5, which="both")
+    am.set_ylabel("magnitude  [dB]")
+    ap.set_ylabel("phase  [deg]")
+    ap.set_xlabel("w′ frequency ν  [rad/s]   (dotted: ν = 2/T)")
+    am.set_title(title)
+    am.legend(loc="best", fontsize=7)
+    ap.legend(loc="best", fontsize=7)
     return fig
 
 
