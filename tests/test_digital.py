@@ -21,7 +21,6 @@ from workbench.aircraft.loader import load_aircraft
 from workbench.dynamics.digital import (
     damping_halving_period,
     pulse_error_constants,
-    sampled_reference_system,
     w_plane,
     w_plane_polynomial,
 )

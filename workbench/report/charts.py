@@ -589,7 +589,8 @@ def w_plane_bode_chart(loop: dict[str, Any], title: str) -> Figure:
         am.plot([], [], color="#1a7f37", label="no gain crossover")
     if mg["phase_crossover"]["value"] is not None:
         v = mg["phase_crossover"]["value"]
-        ap.axvline(v, color="#c0392b", lw=0.8, ls="--", label=f"GM {mg['gain_margin']['value']:.3g} dB at ν = {v:.3g} rad/s")
+        gm = mg["gain_margin"]["value"]
+        ap.axvline(v, color="#c0392b", lw=0.8, ls="--", label=f"GM {gm:.3g} dB at ν = {v:.3g} rad/s")
     else:
         ap.plot([], [], color="#c0392b", label="GM: no phase crossover")
     T = wb["sample_period"]["value"]
