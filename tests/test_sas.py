@@ -274,6 +274,39 @@ def test_vc31_jury_boundary_of_the_sampled_roll_loop(T, k_chk):
         assert jury_stable(_roll_char(K, T)) == (max(abs(np.roots(_roll_char(K, T)))) < 1)
 
 
+@pytest.mark.parametrize("T,k_chk", [(0.01, 6.67), (0.02, 3.34), (0.05, 1.36), (0.10, 0.721), (0.15, 0.525), (0.20, 0.438)])
+def test_vc32_w_plane_routh_of_the_sampled_roll_loop(T, k_chk):
+    """VC-32: z = (1 + T w'/2)/(1 - T w'/2) (eqn 12.155) takes z^2 + Bz + C to eqn 12.158,
+    w'^2 (1 - B + C) T^2/4 + w' (1 - C) T + (1 + B + C); Routh (12.159) on it is Jury on the
+    z polynomial, 1 - C > 0 always, 1 + B + C = F(1), and the critical 1 - B + C > 0 is
+    F(-1) > 0: the same K_max as VC-31."""
+    from workbench.dynamics.digital import routh_stable, w_plane_polynomial
+
+    e = math.exp(-10 * T)
+    for K in (0.3, 2.0, 8.0):
+        _, B, C = _roll_char(K, T)
+        book = [(1 - B + C) * T**2 / 4, (1 - C) * T, 1 + B + C]
+        assert np.allclose(w_plane_polynomial(_roll_char(K, T), T), book, rtol=1e-12, atol=1e-15)
+        assert 1 - C > 0 and (1 + B + C) == pytest.approx(6 * K * (1 - e), rel=1e-12)
+        assert (1 - B + C) == pytest.approx(2 + 2 * e - 6 * K * (1 - e), rel=1e-9, abs=1e-12)  # F(-1)
+        assert routh_stable(w_plane_polynomial(_roll_char(K, T), T)) == jury_stable(_roll_char(K, T))
+    lo, hi = 0.0, 20.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if routh_stable(w_plane_polynomial(_roll_char(mid, T), T)) else (lo, mid)
+    assert lo == pytest.approx((1 + e) / (3 * (1 - e)), rel=1e-9)
+    assert lo == pytest.approx(k_chk, abs=0.5 * 10 ** -(len(f"{k_chk}".split(".")[1])))
+
+
+def test_routh_matches_roots_on_random_polynomials():
+    from workbench.dynamics.digital import routh_stable
+
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        p = [1.0, *rng.uniform(0.0, 4.0, size=int(rng.integers(1, 6)))]
+        assert routh_stable(p) == (max(np.roots(p).real) < 0)
+
+
 def test_jury_matches_roots_on_random_polynomials():
     rng = np.random.default_rng(7)
     for _ in range(300):

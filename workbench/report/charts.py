@@ -96,6 +96,12 @@ def _svg(fig: Figure, box: Bbox) -> str:
     return text[text.index("<svg") :]
 
 
+def _decades(values: list[float]) -> list[float]:
+    """The powers of ten spanning positive ``values`` (plain tick labels for a log axis)."""
+    lo, hi = math.floor(math.log10(min(values))), math.ceil(math.log10(max(values)))
+    return [10.0**k for k in range(lo, hi + 1)]
+
+
 def _plain_log(axis, ticks: list[float]) -> None:
     """Log axis with a few plain-number ticks (mathtext tick labels are slow to lay out)."""
     axis.set_major_locator(FixedLocator(ticks))
@@ -504,6 +510,8 @@ def bode_chart(loop: dict[str, Any], title: str) -> Figure:
     am.set_ylabel("magnitude  [dB]")
     ap.set_ylabel("phase  [deg]")
     ap.set_xlabel("frequency  [rad/s]")
+    _plain_log(ap.xaxis, _decades(w))
+    ap.set_xlim(w[0], w[-1])
     am.set_title(title)
     am.legend(loc="best", fontsize=7)
     ap.legend(loc="best", fontsize=7)
@@ -540,11 +548,11 @@ def step_chart(loop: dict[str, Any], title: str) -> Figure:
 def digital_step_chart(loop: dict[str, Any], title: str) -> Figure:
     """A sampled loop's unit-step response at the sample instants (markers on the held
     staircase) and between them, beside the same loop analog (``step_continuous``): the whole
-    window (left) and the first samples, where the intersample output is drawn (right)."""
+    window (top) and the first samples, where the intersample output is drawn (bottom)."""
     st, sc = loop["step"], loop["step_continuous"]
     unit = st["response"]["unit"]
     T = st["sample_period"]["value"]
-    fig, (ax, az) = plt.subplots(1, 2, figsize=(9.6, 3.4), gridspec_kw={"width_ratios": [1.0, 1.0]})
+    fig, (ax, az) = plt.subplots(2, 1, figsize=(5.6, 4.6))
     inter = st.get("intersample")
     t_zoom = inter["time"]["value"][-1] if inter else min(st["time"]["value"][-1], 40 * T)
     for a, zoom in ((ax, False), (az, True)):
@@ -558,17 +566,21 @@ def digital_step_chart(loop: dict[str, Any], title: str) -> Figure:
             if inter:
                 a.plot(inter["time"]["value"], inter["response"]["value"], color="#1f3a93", lw=1.0,
                        label="sampled loop, between the samples")
-        a.plot(ts, ys, color="#1f3a93", ls="none", marker="o", markersize=2.5 if not zoom else 3.5,
-               label=f"sampled loop at t = nT (T = {T:g} s)")
+        if zoom:
+            a.plot(ts, ys, color="#1f3a93", ls="none", marker="o", markersize=3.5,
+                   label=f"sampled loop at t = nT (T = {T:g} s)")
+        else:  # too many samples for markers: the held values as a staircase
+            a.plot(ts, ys, color="#1f3a93", lw=1.0, drawstyle="steps-post", label="sampled loop (held samples)")
         yss = st["steady_state_value"]["value"]
         a.axhline(yss, color="#c0392b", lw=1.0, ls="--", label=f"steady state {yss:.4g} {unit}")
-        a.set_xlabel("time  [s]")
         a.grid(True, color="#ddd", lw=0.5)
         a.set_xlim(0, t_zoom if zoom else st["time"]["value"][-1])
-    ax.set_ylabel(f"{st['output']}  [{unit}]")
+        a.set_ylabel(f"{st['output']}  [{unit}]")
     ax.set_title(title)
-    az.set_title(f"first {t_zoom:g} s")
+    az.text(0.99, 0.04, f"first {t_zoom:g} s", transform=az.transAxes, ha="right", va="bottom", fontsize=7)
     az.legend(loc="best", fontsize=7)
+    az.set_xlabel("time  [s]")
+    fig.tight_layout()
     return fig
 
 
@@ -600,6 +612,8 @@ def w_plane_bode_chart(loop: dict[str, Any], title: str) -> Figure:
     am.set_ylabel("magnitude  [dB]")
     ap.set_ylabel("phase  [deg]")
     ap.set_xlabel("w′ frequency ν  [rad/s]   (dotted: ν = 2/T)")
+    _plain_log(ap.xaxis, _decades(nu))
+    ap.set_xlim(nu[0], nu[-1])
     am.set_title(title)
     am.legend(loc="best", fontsize=7)
     ap.legend(loc="best", fontsize=7)

@@ -334,7 +334,7 @@ def _sas_charts(cond: dict, png: bool = False) -> list[Chart]:
                 png,
             )
         )
-        if lp.get("step", {}).get("evaluated"):
+        if lp.get("step", {}).get("evaluated") and not lp["step"].get("sampled"):  # sampled: _digital_charts
             out.append(
                 _chart(
                     f"Step response: {lp['name']}",
@@ -342,6 +342,38 @@ def _sas_charts(cond: dict, png: bool = False) -> list[Chart]:
                     f"{lp['input']} after a unit step of its reference, injected at the loop's summing point "
                     "(surface = gain·(H·y − y_ref)), the other loops closed (control.step_response); dashed: the "
                     "steady state by the final-value theorem, shaded ±2 %.",
+                    png,
+                )
+            )
+    return out
+
+
+def _digital_charts(cond: dict, png: bool = False) -> list[Chart]:
+    """A sampled loop's step response beside the continuous one, and its w′-plane Bode plot."""
+    out = []
+    for lp in cond.get("sas", []):
+        st = lp.get("step", {})
+        if not st.get("sampled"):
+            continue
+        T = st["sample_period"]["value"]
+        if st.get("evaluated"):
+            out.append(
+                _chart(
+                    f"Sampled step response: {lp['name']}",
+                    charts.digital_step_chart(lp, f"Step response of the {lp['name']}, sampled and analog"),
+                    f"{lp['input']} after a unit step of its reference: the loop sampled every {T:g} s with a "
+                    "zero-order hold (markers: the samples t = nT; line: the continuous output between them) and the "
+                    "same loop analog (grey); dashed: the sampled loop's steady state (z = 1).",
+                    png,
+                )
+            )
+        if lp.get("w_plane_bode", {}).get("evaluated"):
+            out.append(
+                _chart(
+                    f"w′ Bode plot: {lp['name']}",
+                    charts.w_plane_bode_chart(lp, f"w′-plane loop transfer function of the {lp['name']}"),
+                    "L(jν) with z = (1 + Tw′/2)/(1 − Tw′/2) (Roskam eqn 12.155), the other loops closed; "
+                    "ν = (2/T)·tan(ωT/2) is the warped frequency (ν → ∞ as ω → π/T); margins marked.",
                     png,
                 )
             )
@@ -459,6 +491,7 @@ def condition_charts(cat: Catalogue, doc: dict, cond: dict, png: bool = False) -
         _roll(cat, cond, ctx, png),
         _poles(cond, png),
         *_sas_charts(cond, png),
+        *_digital_charts(cond, png),
         *_aeroelastic_charts(cond, png),
     ]
     if any(isinstance(pr, dict) and pr.get("augmented") for pr in (cond.get("pilot_responses") or {}).values()):
