@@ -121,9 +121,17 @@ def test_step_in_results_and_report(tmp_path):
     assert list(line.get_ydata()) == [st["steady_state_value"]["value"]] * 2
 
 
-def test_digital_and_unstable_loops_are_not_stepped():
+def test_unstable_loops_are_not_stepped_digital_ones_are():
+    """The autothrottle past its critical gain is not stepped; sampled (ZOH, 0.1 s) it is, at
+    the samples, with the analog steady state (the hold keeps DC; tests/test_digital.py checks
+    the sampled response itself)."""
     ac = load_aircraft(DB / "boeing-747-roskam.yaml")
     m = analyse_condition(ac, ac.condition("approach")).bare_models["longitudinal"]
     lp = ac.condition("approach").sas[0]
     assert step_summary(m, [lp.model_copy(update={"gain": -0.03})], 0)["evaluated"] is False  # past -0.0230
-    assert "digital" in step_summary(m, [lp.model_copy(update={"sample_period": 0.1})], 0)["note"]
+    st = step_summary(m, [lp.model_copy(update={"sample_period": 0.1})], 0)
+    assert st["evaluated"] and st["sampled"] and st["sample_period"] == {"value": 0.1, "unit": "s"}
+    assert st["steady_state_value"]["value"] == pytest.approx(step_summary(m, [lp], 0)["steady_state_value"]["value"],
+                                                              rel=1e-9)
+    sampled_unstable = step_summary(m, [lp.model_copy(update={"gain": -0.03, "sample_period": 0.1})], 0)
+    assert sampled_unstable["evaluated"] is False and "|z|" in sampled_unstable["note"]

@@ -47,7 +47,9 @@ which mode identification reports as ``other_*`` modes (participation in the air
 below one half). A digital loop (``sample_period``) is closed on the zero-order-hold
 discretisation of the open-loop system (``control.c2d``); its z-plane roots are mapped to
 the s plane (``s = ln z / T``) for identification and grading, and the matrix logarithm gives
-the equivalent continuous model the other metrics use.
+the equivalent continuous model the other metrics use. Its time responses (at the samples and
+between them), error constants of the pulse transfer function, w′-plane form and the sample
+period at which its dominant root's damping halves are :mod:`workbench.dynamics.digital`'s.
 """
 
 from __future__ import annotations
