@@ -46,7 +46,8 @@ notes: >-
   to the C_L/C_D form as documented in the file header. Etkin & Reid's aileron sign convention is
   opposite to CR-2144's (their C_lda is negative): aileron derivatives are kept as printed.
 sas:
-  - name: yaw damper
+  - &yaw_damper      # the digital condition below samples this same loop (a YAML merge key)
+    name: yaw damper
     input: r               # body-axis yaw rate
     surface: rudder
     gain: 1.5              # rad/(rad/s): rudder per yaw rate (positive = the damping sign here)
@@ -124,10 +125,5 @@ conditions:
     trim: {alpha: {value: 4.6 deg, estimated: "CR-2144 FC9 body-axis trim alpha"}, gamma: 0 deg}
     aero: *cruise_aero
     sas:
-      - name: yaw damper
-        input: r
-        surface: rudder
-        gain: 1.5
-        washout: 3 s
-        actuator: 10 1/s
+      - <<: *yaw_damper  # the loop of the aircraft's sas block, as cruise-40kft
         sample_period: 0.5 s
