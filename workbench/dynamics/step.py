@@ -170,7 +170,7 @@ def step_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str,
             "injection": "surface = gain * (H(s) * y - y_ref); other loops closed"}
     if lp.target is not None:  # a cascade's outer loop: its output is the target loop's reference
         head["injection"] = f"reference of {lp.target} = gain * (H(s) * y - y_ref); other loops closed"
-    if lp.sample_period is not None:
+    if _sample_period(loops) is not None:
         return _digital_step(model, loops, index, head)
     sys = reference_system(model, loops, index)
     poles = np.linalg.eigvals(np.asarray(sys.A))
@@ -223,9 +223,18 @@ def _keep(t: np.ndarray, *ys: np.ndarray) -> tuple[list[float], ...]:
     return tuple([float(v) for v in x[::step]] for x in (t, *ys))
 
 
+def _sample_period(loops: list[Loop]) -> float | None:
+    """The axis's sample period (None: analog); the loops of one axis share one (sas.close)."""
+    periods = {x.sample_period for x in loops}
+    if len(periods) > 1:
+        raise ValueError("the loops of one axis must all be digital with one sample period, or all analog")
+    return periods.pop()
+
+
 def _digital_step(model: LinearModel, loops: list[Loop], index: int, head: dict[str, Any]) -> dict[str, Any]:
     lp = loops[index]
-    T = float(lp.sample_period)  # type: ignore[arg-type]
+    T = _sample_period(loops)
+    assert T is not None
     unit = SIGNAL_UNITS[lp.input]
     head = {**head, "sampled": True, "sample_period": {"value": T, "unit": "s"},
             "injection": head["injection"] + f"; sampled every {T:g} s, commands held (ZOH)"}
@@ -281,7 +290,7 @@ def ramp_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str,
     the tracking error e = r - y and its steady state against the error constants."""
     lp = loops[index]
     unit = SIGNAL_UNITS[lp.input]
-    T = lp.sample_period
+    T = _sample_period(loops)
     head: dict[str, Any] = {"reference": {"value": 1.0, "unit": f"{unit}/s", "note": "r(t) = t · 1 " + unit + "/s"},
                             "output": lp.input, "error": "e = r - y"}
     if T is not None:
@@ -347,7 +356,7 @@ def time_responses(model: LinearModel, loops: list[Loop], index: int) -> dict[st
     """The loop's ``step`` and ``ramp``; a digital loop's also as the same loops analog
     (``step_continuous``, ``ramp_continuous``) beside them."""
     out = {"step": step_summary(model, loops, index), "ramp": ramp_summary(model, loops, index)}
-    if loops[index].sample_period is not None:
+    if _sample_period(loops) is not None:
         analog = [x.model_copy(update={"sample_period": None}) for x in loops]
         out["step_continuous"] = step_summary(model, analog, index)
         out["ramp_continuous"] = ramp_summary(model, analog, index)
