@@ -37,13 +37,13 @@ __all__ = [
     "root_locus_chart",
     "bode_chart",
     "step_chart",
-    "digital_step_chart",
-    "w_plane_bode_chart",
     "plane_chart",
     "fit_chart",
     "pilot_bode_chart",
     "critical_qbar_chart",
     "effectiveness_chart",
+    "digital_step_chart",
+    "w_plane_bode_chart",
 ]
 
 LEVEL_COLOURS = {1: "#cfe8cf", 2: "#fff3b0", 3: "#ffd8a8", None: "#f4c7c3"}
@@ -545,81 +545,6 @@ def step_chart(loop: dict[str, Any], title: str) -> Figure:
     return fig
 
 
-def digital_step_chart(loop: dict[str, Any], title: str) -> Figure:
-    """A sampled loop's unit-step response at the sample instants (markers on the held
-    staircase) and between them, beside the same loop analog (``step_continuous``): the whole
-    window (top) and the first samples, where the intersample output is drawn (bottom)."""
-    st, sc = loop["step"], loop["step_continuous"]
-    unit = st["response"]["unit"]
-    T = st["sample_period"]["value"]
-    fig, (ax, az) = plt.subplots(2, 1, figsize=(5.6, 4.6))
-    inter = st.get("intersample")
-    t_zoom = inter["time"]["value"][-1] if inter else min(st["time"]["value"][-1], 40 * T)
-    for a, zoom in ((ax, False), (az, True)):
-        if sc.get("evaluated"):
-            a.plot(sc["time"]["value"], sc["response"]["value"], color="#888", lw=1.4,
-                   label="continuous (analog) loop")
-        ts, ys = st["time"]["value"], st["response"]["value"]
-        if zoom:
-            keep = [i for i, x in enumerate(ts) if x <= t_zoom + 1e-9]
-            ts, ys = [ts[i] for i in keep], [ys[i] for i in keep]
-            if inter:
-                a.plot(inter["time"]["value"], inter["response"]["value"], color="#1f3a93", lw=1.0,
-                       label="sampled loop, between the samples")
-        if zoom:
-            a.plot(ts, ys, color="#1f3a93", ls="none", marker="o", markersize=3.5,
-                   label=f"sampled loop at t = nT (T = {T:g} s)")
-        else:  # too many samples for markers: the held values as a staircase
-            a.plot(ts, ys, color="#1f3a93", lw=1.0, drawstyle="steps-post", label="sampled loop (held samples)")
-        yss = st["steady_state_value"]["value"]
-        a.axhline(yss, color="#c0392b", lw=1.0, ls="--", label=f"steady state {yss:.4g} {unit}")
-        a.grid(True, color="#ddd", lw=0.5)
-        a.set_xlim(0, t_zoom if zoom else st["time"]["value"][-1])
-        a.set_ylabel(f"{st['output']}  [{unit}]")
-    ax.set_title(title)
-    az.text(0.99, 0.04, f"first {t_zoom:g} s", transform=az.transAxes, ha="right", va="bottom", fontsize=7)
-    az.legend(loc="best", fontsize=7)
-    az.set_xlabel("time  [s]")
-    fig.tight_layout()
-    return fig
-
-
-def w_plane_bode_chart(loop: dict[str, Any], title: str) -> Figure:
-    """The w′-plane Bode plot of a sampled loop, L(jν), with its margins marked."""
-    wb = loop["w_plane_bode"]
-    nu = wb["frequency"]["value"]
-    fig, (am, ap) = plt.subplots(2, 1, figsize=(5.6, 4.6), sharex=True)
-    am.semilogx(nu, wb["magnitude"]["value"], color="#1f3a93", lw=1.4)
-    ap.semilogx(nu, wb["phase"]["value"], color="#1f3a93", lw=1.4)
-    am.axhline(0.0, color="#999", lw=0.8, ls=":")
-    mg = wb["margins"]
-    if mg["gain_crossover"]["value"] is not None:
-        v = mg["gain_crossover"]["value"]
-        am.axvline(v, color="#1a7f37", lw=0.8, ls="--",
-                   label=f"PM {mg['phase_margin']['value']:.3g} deg at ν = {v:.3g} rad/s")
-    else:
-        am.plot([], [], color="#1a7f37", label="no gain crossover")
-    if mg["phase_crossover"]["value"] is not None:
-        v = mg["phase_crossover"]["value"]
-        gm = mg["gain_margin"]["value"]
-        ap.axvline(v, color="#c0392b", lw=0.8, ls="--", label=f"GM {gm:.3g} dB at ν = {v:.3g} rad/s")
-    else:
-        ap.plot([], [], color="#c0392b", label="GM: no phase crossover")
-    T = wb["sample_period"]["value"]
-    for a in (am, ap):
-        a.axvline(2.0 / T, color="#999", lw=0.8, ls=":")
-        a.grid(True, color="#eee", lw=0.5, which="both")
-    am.set_ylabel("magnitude  [dB]")
-    ap.set_ylabel("phase  [deg]")
-    ap.set_xlabel("w′ frequency ν  [rad/s]   (dotted: ν = 2/T)")
-    _plain_log(ap.xaxis, _decades(nu))
-    ap.set_xlim(nu[0], nu[-1])
-    am.set_title(title)
-    am.legend(loc="best", fontsize=7)
-    ap.legend(loc="best", fontsize=7)
-    return fig
-
-
 # ------------------------------------------------------------ criterion planes
 
 
@@ -803,4 +728,82 @@ def effectiveness_chart(section: dict[str, Any], condition_qbar: float, title: s
     ax.set_title(title)
     ax.legend(loc="best", fontsize=7)
     ax.grid(True, color="#eee", lw=0.5)
+    return fig
+
+
+# ------------------------------------------------------------ digital loops
+
+
+def digital_step_chart(loop: dict[str, Any], title: str) -> Figure:
+    """A sampled loop's unit-step response at the sample instants (markers on the held
+    staircase) and between them, beside the same loop analog (``step_continuous``): the whole
+    window (top) and the first samples, where the intersample output is drawn (bottom)."""
+    st, sc = loop["step"], loop["step_continuous"]
+    unit = st["response"]["unit"]
+    T = st["sample_period"]["value"]
+    fig, (ax, az) = plt.subplots(2, 1, figsize=(5.6, 4.6))
+    inter = st.get("intersample")
+    t_zoom = inter["time"]["value"][-1] if inter else min(st["time"]["value"][-1], 40 * T)
+    for a, zoom in ((ax, False), (az, True)):
+        if sc.get("evaluated"):
+            a.plot(sc["time"]["value"], sc["response"]["value"], color="#888", lw=1.4,
+                   label="continuous (analog) loop")
+        ts, ys = st["time"]["value"], st["response"]["value"]
+        if zoom:
+            keep = [i for i, x in enumerate(ts) if x <= t_zoom + 1e-9]
+            ts, ys = [ts[i] for i in keep], [ys[i] for i in keep]
+            if inter:
+                a.plot(inter["time"]["value"], inter["response"]["value"], color="#1f3a93", lw=1.0,
+                       label="sampled loop, between the samples")
+        if zoom:
+            a.plot(ts, ys, color="#1f3a93", ls="none", marker="o", markersize=3.5,
+                   label=f"sampled loop at t = nT (T = {T:g} s)")
+        else:  # too many samples for markers: the held values as a staircase
+            a.plot(ts, ys, color="#1f3a93", lw=1.0, drawstyle="steps-post", label="sampled loop (held samples)")
+        yss = st["steady_state_value"]["value"]
+        a.axhline(yss, color="#c0392b", lw=1.0, ls="--", label=f"steady state {yss:.4g} {unit}")
+        a.grid(True, color="#ddd", lw=0.5)
+        a.set_xlim(0, t_zoom if zoom else st["time"]["value"][-1])
+        a.set_ylabel(f"{st['output']}  [{unit}]")
+    ax.set_title(title)
+    az.text(0.99, 0.04, f"first {t_zoom:g} s", transform=az.transAxes, ha="right", va="bottom", fontsize=7)
+    az.legend(loc="best", fontsize=7)
+    az.set_xlabel("time  [s]")
+    fig.tight_layout()
+    return fig
+
+
+def w_plane_bode_chart(loop: dict[str, Any], title: str) -> Figure:
+    """The w′-plane Bode plot of a sampled loop, L(jν), with its margins marked."""
+    wb = loop["w_plane_bode"]
+    nu = wb["frequency"]["value"]
+    fig, (am, ap) = plt.subplots(2, 1, figsize=(5.6, 4.6), sharex=True)
+    am.semilogx(nu, wb["magnitude"]["value"], color="#1f3a93", lw=1.4)
+    ap.semilogx(nu, wb["phase"]["value"], color="#1f3a93", lw=1.4)
+    am.axhline(0.0, color="#999", lw=0.8, ls=":")
+    mg = wb["margins"]
+    if mg["gain_crossover"]["value"] is not None:
+        v = mg["gain_crossover"]["value"]
+        am.axvline(v, color="#1a7f37", lw=0.8, ls="--",
+                   label=f"PM {mg['phase_margin']['value']:.3g} deg at ν = {v:.3g} rad/s")
+    else:
+        am.plot([], [], color="#1a7f37", label="no gain crossover")
+    if mg["phase_crossover"]["value"] is not None:
+        v = mg["phase_crossover"]["value"]
+        gm = mg["gain_margin"]["value"]
+        ap.axvline(v, color="#c0392b", lw=0.8, ls="--", label=f"GM {gm:.3g} dB at ν = {v:.3g} rad/s")
+    else:
+        ap.plot([], [], color="#c0392b", label="GM: no phase crossover")
+    T = wb["sample_period"]["value"]
+    for a in (am, ap):
+        a.axvline(2.0 / T, color="#999", lw=0.8, ls=":")
+        a.grid(True, color="#eee", lw=0.5, which="both")
+    am.set_ylabel("magnitude  [dB]")
+    ap.set_ylabel("phase  [deg]")
+    ap.set_xlabel("w′ frequency ν  [rad/s]   (dotted: ν = 2/T)")
+    _plain_log(ap.xaxis, _decades(nu))
+    ap.set_xlim(nu[0], nu[-1])
+    am.set_title(title)
+    am.legend(loc="best", fontsize=7)
+    ap.legend(loc="best", fontsize=7)
     return fig

@@ -348,38 +348,6 @@ def _sas_charts(cond: dict, png: bool = False) -> list[Chart]:
     return out
 
 
-def _digital_charts(cond: dict, png: bool = False) -> list[Chart]:
-    """A sampled loop's step response beside the continuous one, and its w′-plane Bode plot."""
-    out = []
-    for lp in cond.get("sas", []):
-        st = lp.get("step", {})
-        if not st.get("sampled"):
-            continue
-        T = st["sample_period"]["value"]
-        if st.get("evaluated"):
-            out.append(
-                _chart(
-                    f"Sampled step response: {lp['name']}",
-                    charts.digital_step_chart(lp, f"Step response of the {lp['name']}, sampled and analog"),
-                    f"{lp['input']} after a unit step of its reference: the loop sampled every {T:g} s with a "
-                    "zero-order hold (markers: the samples t = nT; line: the continuous output between them) and the "
-                    "same loop analog (grey); dashed: the sampled loop's steady state (z = 1).",
-                    png,
-                )
-            )
-        if lp.get("w_plane_bode", {}).get("evaluated"):
-            out.append(
-                _chart(
-                    f"w′ Bode plot: {lp['name']}",
-                    charts.w_plane_bode_chart(lp, f"w′-plane loop transfer function of the {lp['name']}"),
-                    "L(jν) with z = (1 + Tw′/2)/(1 − Tw′/2) (Roskam eqn 12.155), the other loops closed; "
-                    "ν = (2/T)·tan(ωT/2) is the warped frequency (ν → ∞ as ω → π/T); margins marked.",
-                    png,
-                )
-            )
-    return out
-
-
 _AXIS_TITLE = {"pitch": ("pitch", "q/F"), "roll": ("roll", "φ/F"), "yaw": ("Dutch roll", "β/F_r")}
 #: the plane criteria and the window of their chart (x range, y range)
 _PLANES = {
@@ -479,6 +447,38 @@ def _aeroelastic_charts(cond: dict, png: bool) -> list[Chart]:
             png,
         ),
     ]
+
+
+def _digital_charts(cond: dict, png: bool = False) -> list[Chart]:
+    """A sampled loop's step response beside the continuous one, and its w′-plane Bode plot."""
+    out = []
+    for lp in cond.get("sas", []):
+        st = lp.get("step", {})
+        if not st.get("sampled"):
+            continue
+        T = st["sample_period"]["value"]
+        if st.get("evaluated"):
+            out.append(
+                _chart(
+                    f"Sampled step response: {lp['name']}",
+                    charts.digital_step_chart(lp, f"Step response of the {lp['name']}, sampled and analog"),
+                    f"{lp['input']} after a unit step of its reference: the loop sampled every {T:g} s with a "
+                    "zero-order hold (markers: the samples t = nT; line: the continuous output between them) and the "
+                    "same loop analog (grey); dashed: the sampled loop's steady state (z = 1).",
+                    png,
+                )
+            )
+        if lp.get("w_plane_bode", {}).get("evaluated"):
+            out.append(
+                _chart(
+                    f"w′ Bode plot: {lp['name']}",
+                    charts.w_plane_bode_chart(lp, f"w′-plane loop transfer function of the {lp['name']}"),
+                    "L(jν) with z = (1 + Tw′/2)/(1 − Tw′/2) (Roskam eqn 12.155), the other loops closed; "
+                    "ν = (2/T)·tan(ωT/2) is the warped frequency (ν → ∞ as ω → π/T); margins marked.",
+                    png,
+                )
+            )
+    return out
 
 
 def condition_charts(cat: Catalogue, doc: dict, cond: dict, png: bool = False) -> list[Chart]:
