@@ -61,6 +61,7 @@ nav:
       - Autopilot modes:
           - Modes and engage logic: modelogic.md
           - Longitudinal modes, flare, stick steering: vertical.md
+      - Digital loops: digital.md
       - Pilot in the loop: pilot.md
   - The flexible airplane:
       - Elastic derivatives, divergence, reversal: flexible.md
