@@ -6,7 +6,21 @@ loop *elements* a loop or a command path (:mod:`workbench.aircraft.command`) wri
 series: a general transfer function ``compensator: {num: [...], den: [...]}`` (coefficients
 in descending powers of s, s in 1/s) or a named form (``lead``, ``lag``, ``washout``,
 ``first_order``, ``proportional_integral``, ``second_order``, ``notch``), one mapping or a
-list of them in series. Closing the loops on a linear model is :mod:`workbench.dynamics.sas`'s."""
+list of them in series. Closing the loops on a linear model is :mod:`workbench.dynamics.sas`'s.
+
+**Path signals** (Roskam Part II 11.6-11.8; the kinematics are states of the airframe
+block, :func:`workbench.dynamics.sas.path_model`): ``psi`` the heading of the body axes (rad,
+the integral of r_body/cos(theta0), what a directional gyro reads); ``glideslope_deviation``
+d (ft) the perpendicular distance from the glideslope beam, positive *above* it (d' = V
+gamma-perturbation, the trim flight path being the beam's); ``glideslope_error`` Gamma = d/R
+(rad); ``localizer_deviation`` d (ft) the lateral distance of the c.g. from the localizer
+centreline, positive to the right (d' = V (cos(gamma0) psi + beta - sin(alpha0) phi), which is
+V (psi + beta) in stability-axis angles); ``localizer_error`` lambda = d/R (rad; the book's
+57.3 d/R deg, eqn 11.46). A loop on a ``*_error`` signal needs ``beam: {angle, distance}``:
+the beam angle (the glide path angle of a glideslope, the half-width of a localizer beam,
+typically 2.5 deg) and the slant range R to the transmitter at the condition (the linear
+loop is the one at that R; :mod:`workbench.dynamics.path` lets R shrink in time). ``beam`` is
+refused on every other signal."""
 
 from __future__ import annotations
 
@@ -23,13 +37,19 @@ from workbench.units import UnitParseError, to_internal
 __all__ = [
     "Loop", "INPUT_AXIS", "SURFACE_AXIS", "GAIN_UNITS", "DEFAULT_MODE", "MODES", "MAX_GAIN", "MAX_TIME_CONSTANT",
     "Compensator", "Element", "Elements", "series", "relative_degree", "MAX_COEFFICIENT", "MAX_ORDER",
-    "check_targets",
+    "check_targets", "Beam", "PATH_SIGNALS", "BEAM_SIGNALS",
 ]
 
 INPUT_AXIS = {
     **dict.fromkeys(("u", "alpha", "q", "theta", "nz", "h"), "longitudinal"),
     **dict.fromkeys(("beta", "p", "r", "phi"), "lateral"),
+    # path signals (Roskam Part II 11.6-11.8): heading, glideslope and localizer
+    **dict.fromkeys(("glideslope_deviation", "glideslope_error"), "longitudinal"),
+    **dict.fromkeys(("psi", "localizer_deviation", "localizer_error"), "lateral"),
 }
+#: signals measured against a beam (a loop on one needs ``beam:``)
+BEAM_SIGNALS = ("glideslope_error", "localizer_error")
+PATH_SIGNALS = ("psi", "glideslope_deviation", "glideslope_error", "localizer_deviation", "localizer_error")
 SURFACE_AXIS = {"elevator": "longitudinal", "aileron": "lateral", "rudder": "lateral", "throttle": "longitudinal"}
 #: the unit of ``gain`` (surface rad per unit of the input), pint-readable
 GAIN_UNITS = {
@@ -43,6 +63,12 @@ GAIN_UNITS = {
     "r": "rad/(rad/s)",
     "nz": "rad/g_load",
     "h": "rad/ft",
+    # path signals
+    "psi": "rad/rad",
+    "glideslope_deviation": "rad/ft",
+    "glideslope_error": "rad/rad",
+    "localizer_deviation": "rad/ft",
+    "localizer_error": "rad/rad",
 }
 #: the mode a loop is meant to change, by its input (``mode:`` overrides)
 DEFAULT_MODE = {
@@ -56,6 +82,12 @@ DEFAULT_MODE = {
     "theta": "short_period",
     "u": "phugoid",
     "h": "phugoid",
+    # path signals: the slow modes a heading or path loop moves
+    "psi": "spiral",
+    "localizer_deviation": "spiral",
+    "localizer_error": "spiral",
+    "glideslope_deviation": "phugoid",
+    "glideslope_error": "phugoid",
 }
 MODES = ("short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral")
 #: |gain| above this (rad of surface per unit of the input: rad, rad/s, ft/s, ft, g) moves a
@@ -71,6 +103,8 @@ MAX_COEFFICIENT = 1e12
 MAX_ORDER = 12
 
 PosRate = Annotated[float, _q("1/s", positive=True)]
+#: a beam's slant range above this (ft, about 165 nm) is beyond any glideslope or localizer
+MAX_BEAM_DISTANCE = 1.0e6
 PosFrequency = Annotated[float, _q("rad/s", positive=True)]
 
 
@@ -255,13 +289,32 @@ def relative_degree(elements: tuple[Element, ...] | None) -> int:
     return len(den) - len(num)
 
 
+class Beam(_Strict):
+    """The beam a ``*_error`` loop measures against: ``angle`` (rad; glide path angle or the
+    localizer half-width) and ``distance`` R (ft), the slant range to the transmitter."""
+
+    angle: Annotated[float, _q("deg", "rad", positive=True)]
+    distance: Annotated[float, _q("ft", positive=True)]
+
+    @model_validator(mode="after")
+    def _sizes(self) -> Beam:
+        if self.angle >= math.radians(45.0):
+            raise ValueError(f"angle: {math.degrees(self.angle):.4g} deg: a beam angle is a few degrees (below 45 deg)")
+        if self.distance > MAX_BEAM_DISTANCE:
+            raise ValueError(f"distance: {self.distance:.4g} ft is beyond {MAX_BEAM_DISTANCE:g} ft of slant range")
+        return self
+
+
 class Loop(BaseModel):
     """One feedback loop of the ``sas`` block (internal units: s, 1/s, rad per input unit)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     name: str
-    input: Literal["u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi"]
+    input: Literal[
+        "u", "alpha", "q", "theta", "nz", "h", "beta", "p", "r", "phi",
+        "psi", "glideslope_deviation", "glideslope_error", "localizer_deviation", "localizer_error",
+    ]
     surface: Literal["elevator", "aileron", "rudder", "throttle"] | None = None
     # a cascade: this loop's output gain*H(s)*input is the reference of the loop so named,
     # whose surface then moves by gain_t*H_t(s)*(input_t - reference) (check_targets)
@@ -277,6 +330,7 @@ class Loop(BaseModel):
     sample_period: PosTime | None = None
     compensator: Elements | None = None  # general transfer functions in series (after the named ones)
     mode: Literal["short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral"] | None = None
+    beam: Beam | None = None  # required on glideslope_error / localizer_error, refused elsewhere
 
     @field_validator("name")
     @classmethod
@@ -294,6 +348,15 @@ class Loop(BaseModel):
 
     @model_validator(mode="after")
     def _consistent(self) -> Loop:
+        if self.input in BEAM_SIGNALS and self.beam is None:
+            raise ValueError(
+                f"beam: a loop on {self.input!r} needs beam: {{angle: ..., distance: ...}} (the beam angle and "
+                "the slant range to the transmitter)"
+            )
+        if self.input not in BEAM_SIGNALS and self.beam is not None:
+            raise ValueError(
+                f"beam: only a loop on {' or '.join(BEAM_SIGNALS)} measures against a beam, not one on {self.input!r}"
+            )
         if (self.surface is None) == (self.target is None):
             raise ValueError(
                 "a loop drives exactly one of `surface:` (a control surface) or `target:` (the reference "

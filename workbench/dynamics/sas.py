@@ -5,7 +5,7 @@ a condition (a condition's list replaces the aircraft's)::
 
     sas:
       - name: yaw damper
-        input: r               # u, alpha, q, theta, nz, h, beta, p, r, phi
+        input: r               # u, alpha, q, theta, nz, h, beta, p, r, phi, or a path signal
         surface: rudder        # elevator, aileron, rudder or throttle (autothrottle: controls.throttle)
         gain: 1.0              # surface command = gain * H(s) * input (rad per input unit)
         washout: 3 s           # optional: H includes tau s/(tau s + 1)
@@ -17,6 +17,7 @@ a condition (a condition's list replaces the aircraft's)::
         compensator: {num: [1, 2], den: [1, 0]}  # optional: num(s)/den(s), or a list of elements
         sample_period: 0.05 s  # optional: digital loop, sampled and held (zero-order hold)
         mode: dutch_roll       # optional: the mode the loop is meant to change (default from input)
+        beam: {angle: 2.5 deg, distance: 20000 ft}  # glideslope_error / localizer_error only
 
 **Cascades.** A loop may give ``target: <loop name>`` instead of ``surface:``: its output
 ``gain * H(s) * input`` is then the *reference* of that loop (same axis), whose surface moves
@@ -36,7 +37,15 @@ Sensors are body-fixed: ``p`` and ``r`` are the body-axis rates (the model's sta
 stability-axis rates; they are rotated by the trim angle of attack), ``nz`` the normal load
 factor at the c.g. (g), ``u`` the airspeed perturbation (ft/s), ``h`` the altitude
 perturbation (ft; the integral of V gamma, so an altitude-hold loop adds that integrator),
-angles in rad. The pilot's
+angles in rad. The path signals (``psi``, ``glideslope_deviation``, ``glideslope_error``,
+``localizer_deviation``, ``localizer_error``; :mod:`workbench.aircraft.loops`) are read off
+kinematic states appended to the airframe (:func:`path_model`: the body heading psi, the
+glideslope deviation d and the localizer deviation d, in rad and ft), one set per axis shared
+by every loop: a heading loop inside a localizer loop then integrates the yaw rate once (two
+integrators of one rate would leave an uncontrollable root at s = 0). A ``*_error`` loop
+divides the deviation by its beam's slant range R (a static gain 1/R before its filter, so
+that a time-varying R(t) acts on the measured angle d/R itself, :mod:`workbench.dynamics.path`).
+The pilot's
 commands reach the surface directly; a loop adds its (actuated) command in series, so the
 model's inputs stay the pilot's surface commands.
 
@@ -66,6 +75,7 @@ from workbench.aircraft.loops import (
     INPUT_AXIS,
     MAX_GAIN,
     MAX_TIME_CONSTANT,
+    PATH_SIGNALS,
     SURFACE_AXIS,
     Loop,
     series,
@@ -96,6 +106,9 @@ __all__ = [
     "critical_sample_period",
     "MAX_GAIN",
     "MAX_TIME_CONSTANT",
+    "path_model",
+    "path_scale",
+    "PATH_STATES",
 ]
 
 # ------------------------------------------------------------------ loop elements
@@ -110,7 +123,9 @@ def pade_tf(tau: float, order: int = 1) -> control.TransferFunction:
 def element_tf(loop: Loop, altimeter: bool = True) -> control.TransferFunction:
     """H(s) of the loop: sensor lag, washout, lead, lag, compensator and delay (gain and
     actuator apart); ``altimeter=False`` leaves out an ``h`` loop's integrator (a cascade's
-    target integrates the rate before the reference is subtracted)."""
+    target integrates the rate before the reference is subtracted). A path signal's
+    kinematics are airframe states (:func:`path_model`), not part of H, and a beam's 1/R is
+    :func:`path_scale`."""
     h = control.tf([1.0], [1.0])
     if loop.input == "h" and altimeter:  # the altimeter: h = integral of V gamma (the sensor row gives V gamma)
         h = control.tf([1.0], [1.0, 0.0])
@@ -139,9 +154,74 @@ def _named_ss(tf: control.TransferFunction, inp: str, out: str, states: str, nam
     return control.ss(sys.A, sys.B, sys.C, sys.D, inputs=[inp], outputs=[out], states=labels, name=name)
 
 
-def sensor_rows(model: LinearModel, signal: str) -> tuple[np.ndarray, np.ndarray]:
-    """(C, D) rows of a measured signal: body-axis p and r, nz, or a state."""
+#: the kinematic state each path signal reads (:func:`path_model`)
+PATH_STATES = {
+    "psi": "psi",
+    "localizer_deviation": "localizer_deviation",
+    "localizer_error": "localizer_deviation",
+    "glideslope_deviation": "glideslope_deviation",
+    "glideslope_error": "glideslope_deviation",
+}
+
+
+def path_model(model: LinearModel, signals: list[str] | tuple[str, ...]) -> LinearModel:
+    """The airframe with the kinematic states the path ``signals`` read appended (none: the
+    model itself). Lateral: ``psi`` (body heading, psi' = r_body/cos(theta0), r_body =
+    sin(alpha0) p + cos(alpha0) r of the stability-axis rates) for a heading or localizer
+    signal, and ``localizer_deviation`` (y' = V (cos(gamma0) psi + beta - sin(alpha0) phi),
+    the linearised cross-track velocity of the c.g. with the body Euler angles psi, phi).
+    Longitudinal: ``glideslope_deviation`` (d' = V (theta - alpha), the flight-path
+    perturbation about the trim path, which is the beam's)."""
+    need = {PATH_STATES[s] for s in signals if s in PATH_STATES}
+    if not need:
+        return model
+    import dataclasses
+
     n, m = model.A.shape[0], model.B.shape[1]
+    rows: list[tuple[str, np.ndarray]] = []  # each new state's derivative over [x, new states]
+    if model.axis == "lateral":
+        ib, ip, ir, iphi = (model.states.index(x) for x in ("beta", "p", "r", "phi"))
+        size = n + (1 if need else 0) + (1 if "localizer_deviation" in need else 0)
+        sa, ca, ct = math.sin(model.alpha0), math.cos(model.alpha0), math.cos(model.theta0)
+        psi_row = np.zeros(size)
+        psi_row[ip], psi_row[ir] = sa / ct, ca / ct
+        rows.append(("psi", psi_row))
+        if "localizer_deviation" in need:
+            y_row = np.zeros(size)
+            y_row[ib], y_row[iphi], y_row[n] = model.V, -model.V * sa, model.V * math.cos(model.gamma0)
+            rows.append(("localizer_deviation", y_row))
+    else:
+        ia, it = model.states.index("alpha"), model.states.index("theta")
+        d_row = np.zeros(n + 1)
+        d_row[it], d_row[ia] = model.V, -model.V
+        rows.append(("glideslope_deviation", d_row))
+    k = len(rows)
+    A = np.zeros((n + k, n + k))
+    A[:n, :n] = model.A
+    for i, (_name, row) in enumerate(rows):
+        A[n + i] = row
+    B = np.vstack([model.B, np.zeros((k, m))])
+    return dataclasses.replace(model, A=A, B=B, states=(*model.states, *(r[0] for r in rows)))
+
+
+def path_scale(loop: Loop, distance: float | None = None) -> float:
+    """The factor from the kinematic state to the loop's signal: 1/R for a beam's angle
+    (R the beam's slant range, or ``distance``), 1 otherwise."""
+    if loop.beam is None:
+        return 1.0
+    return 1.0 / (loop.beam.distance if distance is None else distance)
+
+
+def sensor_rows(model: LinearModel, signal: str) -> tuple[np.ndarray, np.ndarray]:
+    """(C, D) rows of a measured signal: body-axis p and r, nz, a path signal's kinematic
+    state (``model`` from :func:`path_model`; a beam's 1/R is the loop's, :func:`path_scale`),
+    or a state."""
+    n, m = model.A.shape[0], model.B.shape[1]
+    if signal in PATH_SIGNALS:
+        name = PATH_STATES[signal]
+        if name not in model.states:
+            raise ValueError(f"signal {signal!r}: the model has no {name!r} state (sas.path_model adds it)")
+        return np.eye(n)[model.states.index(name)], np.zeros(m)
     if signal in ("p", "r"):
         s, c = math.sin(model.alpha0), math.cos(model.alpha0)
         ip, ir = model.states.index("p"), model.states.index("r")
@@ -202,8 +282,9 @@ def open_loop(model: LinearModel, loops: list[Loop], signals_out: tuple[str, ...
     ``signals_out`` appends the raw airframe signals ``y_<signal>`` of those loop inputs as
     outputs after the ``y<k>`` (for step responses; ``h`` gives its rate, V gamma).
     """
-    signals: list[str] = sorted({str(lp.input) for lp in loops})
+    signals: list[str] = sorted({str(lp.input) for lp in loops} | set(signals_out))
     plant, engine = _with_engine(model, loops)
+    plant = path_model(plant, signals)
     systems: list[Any] = [_airframe(plant, signals)]
     names = [lp.name for lp in loops]
     for k, lp in enumerate(loops):
@@ -211,6 +292,10 @@ def open_loop(model: LinearModel, loops: list[Loop], signals_out: tuple[str, ...
             raise ValueError(f"loop {lp.name!r}: target: {lp.target!r} is not among the loops closed on this axis")
         feeders = [j for j, o in enumerate(loops) if o.target == lp.name]
         measured, altimeter = f"y_{lp.input}", True
+        if lp.beam is not None:  # the beam's angle d/R, before the filter (R(t) acts here, path.py)
+            scale = control.tf([path_scale(lp)], [1.0])
+            systems.append(_named_ss(scale, measured, f"b{k}", f"{lp.name}: beam", f"beam{k}"))
+            measured = f"b{k}"
         if feeders:  # a cascade's inner loop filters (input - reference), the reference the feeders' sum
             if lp.input == "h":  # integrate the rate to h first: the reference is an altitude
                 alt = control.tf([1.0], [1.0, 0.0])

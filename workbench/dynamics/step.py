@@ -4,7 +4,8 @@ For loop k the reference enters at the loop's summing point after the loop's fil
 ``surface command = gain · (H(s)·y − y_ref)`` — the positive-feedback form of the textbook's
 ``δ = K (y_ref − H y)`` (gain = −K). With a pure-gain sensor (H = 1, e.g. Roskam's
 pitch-attitude hold) this is ``gain · H · (y − y_ref)``. The response is that of the loop's
-input signal y itself (θ, u, q, h …; for ``h`` the integral of V γ), every other loop closed
+input signal y itself (θ, u, q, h …; for ``h`` the integral of V γ; a path signal from its
+kinematic state, a beam's angle at the beam's slant range), every other loop closed
 at its gain, to a unit step of y_ref (1 unit of the input: 1 rad, 1 ft/s, 1 ft, 1 g).
 
 Metrics from python-control: ``control.step_response`` and ``control.step_info`` (rise time
@@ -24,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 import control
 import numpy as np
 
-from workbench.dynamics.sas import Loop, broken_loop, element_tf, error_constants, open_loop
+from workbench.dynamics.sas import Loop, broken_loop, element_tf, error_constants, open_loop, path_scale
 
 if TYPE_CHECKING:
     from workbench.dynamics.linear_model import LinearModel
@@ -37,6 +38,9 @@ T_MIN, T_MAX = 5.0, 3000.0  # s
 #: the unit of each loop input signal (and of its reference)
 SIGNAL_UNITS = {"u": "ft/s", "alpha": "rad", "theta": "rad", "beta": "rad", "phi": "rad",
                 "q": "rad/s", "p": "rad/s", "r": "rad/s", "nz": "g", "h": "ft"}
+# path signals (sas.path_model): heading, deviations from a beam and the beam's angles
+SIGNAL_UNITS.update({"psi": "rad", "glideslope_deviation": "ft", "glideslope_error": "rad",
+                     "localizer_deviation": "ft", "localizer_error": "rad"})
 
 
 def _arrays(sys: control.StateSpace) -> tuple[np.ndarray, ...]:
@@ -53,8 +57,9 @@ def reference_system(model: LinearModel, loops: list[Loop], index: int) -> contr
     e = np.eye(k)[index]
     Acl = A + B[:, m:] @ M @ C[:k]
     b = -B[:, m:] @ M @ e
-    c = C[k] + D[k, m:] @ M @ C[:k]
-    d = float(-D[k, m:] @ M @ e)
+    scale = path_scale(lp)  # a beam's angle d/R from the deviation state
+    c = scale * (C[k] + D[k, m:] @ M @ C[:k])
+    d = float(-scale * D[k, m:] @ M @ e)
     if lp.input != "h":
         return control.ss(Acl, b[:, None], c[None, :], [[d]])
     # the altitude h = w x when the closed loop already integrates h_dot = c x + d r (the

@@ -820,22 +820,30 @@ def _match(prev: np.ndarray, new: np.ndarray) -> tuple[np.ndarray, float]:
     return out, float(cost[rows, cols].max()) if len(rows) else 0.0
 
 
-def _spacing(lam: np.ndarray) -> float:
+def _spacing(lam: np.ndarray) -> np.ndarray:
+    """Each root's distance to its nearest distinct neighbour. Coincident roots (closer than
+    1e-6 of the roots' scale: two identical servos, a repeated compensator pole, two path
+    integrators at s = 0) are not told apart: their order among themselves names nothing, and
+    a zero spacing would halve every step of :func:`_follow` down to its floor."""
     if lam.size < 2:
-        return 1.0
-    d = np.abs(lam[:, None] - lam[None, :]) + np.eye(lam.size) * 1e300
-    return float(d.min())
+        return np.ones(lam.size)
+    d = np.abs(lam[:, None] - lam[None, :])
+    d[d <= 1e-6 * max(1.0, float(np.max(np.abs(lam))))] = np.inf
+    near = d.min(axis=1)
+    return np.where(np.isfinite(near), near, 1.0)
 
 
 def _follow(eigs_at: Any, start: np.ndarray, steps: int = 60, max_evals: int = 4000) -> np.ndarray:
     """The roots at s = 1 in the order of ``start`` (s = 0), followed along the path; a step
-    is halved while any root moves more than a quarter of the roots' least spacing."""
+    is halved while any root moves more than a quarter of its distance to its nearest
+    (distinct) neighbour."""
     lam, s_prev, s, evals = start, 0.0, 1.0 / steps, 0
     while s_prev < 1.0:
-        new, jump = _match(lam, eigs_at(s))
+        new, _jump = _match(lam, eigs_at(s))
         evals += 1
-        tight = 0.25 * max(_spacing(lam), 1e-9 * max(1.0, float(np.max(np.abs(lam)))))
-        if jump > tight and s - s_prev > 1e-6 and evals < max_evals:
+        # each root may move a quarter of its own nearest neighbour's distance per step
+        tight = 0.25 * np.maximum(_spacing(lam), 1e-9 * max(1.0, float(np.max(np.abs(lam)))))
+        if np.any(np.abs(new - lam) > tight) and s - s_prev > 1e-6 and evals < max_evals:
             s = 0.5 * (s + s_prev)
             continue
         lam, s_prev = new, s
