@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import scipy.integrate
@@ -49,6 +49,9 @@ __all__ = [
     "critical_range",
     "Capture",
     "capture",
+    "beam_summary",
+    "CAPTURE_ANGLE",
+    "R_MIN",
 ]
 
 NM = 6076.115  # ft per international nautical mile
@@ -86,7 +89,8 @@ def ground_speed(model: LinearModel, loop: Loop) -> float:
 def _at(loops: list[Loop], index: int, R: float) -> list[Loop]:
     lp = loops[index]
     assert lp.beam is not None
-    return [*loops[:index], lp.model_copy(update={"beam": lp.beam.model_copy(update={"distance": R})}), *loops[index + 1:]]
+    moved = lp.model_copy(update={"beam": lp.beam.model_copy(update={"distance": R})})
+    return [*loops[:index], moved, *loops[index + 1:]]
 
 
 def _beam_loop(loops: list[Loop], index: int) -> Loop:
@@ -197,3 +201,61 @@ def capture(
     r_crit = critical_range(model, loops, index, r_min)
     t_crit = None if r_crit is None else (R0 - r_crit) / vg
     return Capture(t, R, d, d / R, vg, offset, r_crit, t_crit)
+
+
+#: the capture of the results: from this angular offset off the beam (rad), down to R_MIN
+CAPTURE_ANGLE = math.radians(0.5)
+R_MIN = 1000.0  # ft: below this the flare (or the runway) takes over; 0.1 R for shorter beams
+N_KEEP = 201  # capture samples kept in the results
+
+
+def _q(value: float | None, unit: str) -> dict[str, Any]:
+    return {"value": None if value is None else float(value), "unit": unit}
+
+
+def beam_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str, Any]:
+    """The results entry of a beam loop: geometry, the frozen-R critical range and a capture
+    from :data:`CAPTURE_ANGLE` off the beam down to :data:`R_MIN` (units on every number)."""
+    lp = loops[index]
+    assert lp.beam is not None
+    R0, angle = lp.beam.distance, lp.beam.angle
+    head: dict[str, Any] = {
+        "signal": lp.input,
+        "angle": _q(math.degrees(angle), "deg"),
+        "distance": _q(R0, "ft"),
+        "gain_per_range": _q(lp.gain / R0, f"({lp.gain_unit})/ft"),
+    }
+    if lp.input == "localizer_error":
+        head["beam_edge"] = {**_q(beam_edge(R0, angle), "ft"), "note": "deviation at the half-width, d = R * angle"}
+    if any(x.sample_period is not None for x in loops):
+        return {**head, "evaluated": False, "note": "digital loop on the axis: the range study is continuous only"}
+    r_min = min(R_MIN, 0.1 * R0)
+    cap = capture(model, loops, index, R0 * CAPTURE_ANGLE, r_min)
+    offset = cap.offset
+    small = np.nonzero(np.abs(cap.deviation) <= 0.1 * abs(offset))[0]
+    keep = slice(None, None, (N_CAPTURE - 1) // (N_KEEP - 1))
+    return {
+        **head,
+        "evaluated": True,
+        "ground_speed": _q(cap.ground_speed, "ft/s"),
+        "critical_range": {
+            **_q(cap.critical_range, "ft"),
+            "note": "largest range below R at which the frozen-R closed loop loses stability (bisection)"
+            + ("" if cap.critical_range is not None else f": none down to {r_min:.6g} ft"),
+        },
+        "critical_time": _q(cap.critical_time, "s"),
+        "capture": {
+            "offset": _q(offset, "ft"),
+            "offset_angle": _q(math.degrees(CAPTURE_ANGLE), "deg"),
+            "minimum_range": _q(r_min, "ft"),
+            "within_10_percent": _q(float(cap.time[small[0]]) if small.size else None, "s"),
+            "final_deviation": _q(float(cap.deviation[-1]), "ft"),
+            "peak_deviation_after_capture": _q(
+                float(np.max(np.abs(cap.deviation[small[0]:]))) if small.size else None, "ft"
+            ),
+            "time": {"value": [float(x) for x in cap.time[keep]], "unit": "s"},
+            "range": {"value": [float(x) for x in cap.range[keep]], "unit": "ft"},
+            "deviation": {"value": [float(x) for x in cap.deviation[keep]], "unit": "ft"},
+            "note": "R(t) = R - V_ground t, the loop's 1/R updated continuously (scipy DOP853)",
+        },
+    }

@@ -18,6 +18,7 @@ import numpy as np
 
 from workbench.catalogue.records import Catalogue
 from workbench.dynamics.sas import Loop, broken_loop, critical_sample_period, loop_margins
+from workbench.dynamics.path import beam_summary
 from workbench.dynamics.step import step_summary
 from workbench.dynamics.transfer import _trim
 from workbench.modes.analysis import ConditionAnalysis
@@ -120,6 +121,8 @@ def loop_summaries(
             "nominal_poles": {"value": _sorted_roots(np.linalg.eigvals(aug.model.A)), "unit": "1/s"},
             "step": step_summary(model, axis_loops, axis_loops.index(loop)),
         }
+        if loop.beam is not None:  # a glideslope or localizer loop: the range study (path.py)
+            d["beam"] = beam_summary(model, axis_loops, axis_loops.index(loop))
         if loop.gain == 0:  # `check` has no --range: the study is left out, with the reason
             d["study_note"] = NO_DEFAULT_RANGE + "; `workbench gain ... --range LO:HI` studies it"
         if aug.sample_period is not None:
