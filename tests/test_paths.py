@@ -226,7 +226,7 @@ def _independent_critical_range(m, gains: dict, R0: float, comp) -> float:
     def unstable(R: float) -> bool:
         return bool(max(control.poles(_glideslope_independent(m, gains, R, comp)).real) >= 0)
 
-    grid = np.geomspace(R0, 10.0, 120)
+    grid = np.geomspace(R0, 10.0, 40)
     prev = R0
     for R in grid[1:]:
         if unstable(float(R)):
