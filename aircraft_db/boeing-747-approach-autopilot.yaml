@@ -14,7 +14,7 @@
 # seed notes mark them [OCR-R]); the localizer network 5(s^2 + 0.4 s + 0.2)/(s^2 + 2 s + 1) and
 # the design gains 0.0001-0.0002 are OCR readings of p. 864 (uncertain; the gain's units are
 # not legible: read here as the coupler gain per foot of range, K_c/R). The inner-loop gains
-# (pitch attitude 1.0, bank 2.0 deg/deg, heading 1.0 deg/deg, yaw damper 1.0 rad/(rad/s)) are
+# (pitch attitude 1.0, bank 2.0 deg/deg, heading 0.5 deg/deg, yaw damper 1.0 rad/(rad/s)) are
 # representative choices, not the book's (the heading-hold pages are missing). None of these
 # loop values could be checked on a source page: they are unverified.
 #
@@ -156,7 +156,7 @@ conditions:
       - name: heading hold
         input: psi           # body heading (directional gyro)
         target: bank angle hold
-        gain: -1.0           # rad/rad: K_psi = 1 deg of bank per deg of heading error
+        gain: -0.5           # rad/rad: K_psi = 0.5 deg of bank per deg of heading error
     aero: *approach_aero
   - id: localizer-hold
     description: sea level, M 0.198, U1 221 ft/s, W 564,000 lb, approach; localizer coupler at 20,000 ft
@@ -198,7 +198,7 @@ conditions:
       - name: heading hold
         input: psi           # body heading (directional gyro)
         target: bank angle hold
-        gain: -1.0           # rad/rad: K_psi = 1 deg of bank per deg of heading error
+        gain: -0.5           # rad/rad: K_psi = 0.5 deg of bank per deg of heading error
       - name: localizer coupler
         input: localizer_error   # lambda = d/R (the book's 57.3 d/R deg), d right of the centreline positive
         target: heading hold
