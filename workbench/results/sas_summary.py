@@ -6,7 +6,8 @@ loop transfer function, the root-locus asymptotes, the sample period at which th
 implemented digitally with a zero-order hold, goes unstable, and — for the requirement that
 grades the loop's mode (the first evaluated finding on it, e.g. MIL-F-8785C 3.3.1.1 for a
 yaw damper) — the gain study of gain_study.py: Level ranges, the smallest Level-1 gain and the
-root locus. The report draws these numbers and computes none.
+root locus; for a glideslope or localizer loop, its range study (``beam``,
+:func:`workbench.dynamics.path.beam_summary`). The report draws these numbers and computes none.
 """
 
 from __future__ import annotations
@@ -17,8 +18,8 @@ import control
 import numpy as np
 
 from workbench.catalogue.records import Catalogue
-from workbench.dynamics.sas import Loop, broken_loop, critical_sample_period, loop_margins
 from workbench.dynamics.path import beam_summary
+from workbench.dynamics.sas import Loop, broken_loop, critical_sample_period, loop_margins
 from workbench.dynamics.step import step_summary
 from workbench.dynamics.transfer import _trim
 from workbench.modes.analysis import ConditionAnalysis
