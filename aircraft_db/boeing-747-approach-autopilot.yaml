@@ -14,7 +14,8 @@
 # seed notes mark them [OCR-R]); the localizer network 5(s^2 + 0.4 s + 0.2)/(s^2 + 2 s + 1) and
 # the design gains 0.0001-0.0002 are OCR readings of p. 864 (uncertain; the gain's units are
 # not legible: read here as the coupler gain per foot of range, K_c/R). The inner-loop gains
-# (pitch attitude 1.0, bank 2.0 deg/deg, heading 0.5 deg/deg, yaw damper 1.0 rad/(rad/s)) are
+# (pitch attitude 1.0, roll rate 3.0 deg/(deg/s), bank 2.0 deg/deg, heading 0.25 deg/deg, yaw
+# damper 1.0 rad/(rad/s)) are
 # representative choices, not the book's (the heading-hold pages are missing). None of these
 # loop values could be checked on a source page: they are unverified.
 #
@@ -148,6 +149,11 @@ conditions:
         gain: 1.0            # rad/(rad/s): a representative yaw damper (not the book's)
         washout: 3 s
         actuator: 20 1/s
+      - name: roll damper
+        input: p             # body-axis roll rate: the bank loop's inner rate loop
+        surface: aileron
+        gain: -3.0           # rad/(rad/s): K_p = 3 deg/(deg/s) (a right roll rate commands left aileron)
+        actuator: 20 1/s
       - name: bank angle hold
         input: phi
         surface: aileron
@@ -156,7 +162,7 @@ conditions:
       - name: heading hold
         input: psi           # body heading (directional gyro)
         target: bank angle hold
-        gain: -0.5           # rad/rad: K_psi = 0.5 deg of bank per deg of heading error
+        gain: -0.25          # rad/rad: K_psi = 0.25 deg of bank per deg of heading error
     aero: *approach_aero
   - id: localizer-hold
     description: sea level, M 0.198, U1 221 ft/s, W 564,000 lb, approach; localizer coupler at 20,000 ft
@@ -190,6 +196,11 @@ conditions:
         gain: 1.0            # rad/(rad/s): a representative yaw damper (not the book's)
         washout: 3 s
         actuator: 20 1/s
+      - name: roll damper
+        input: p             # body-axis roll rate: the bank loop's inner rate loop
+        surface: aileron
+        gain: -3.0           # rad/(rad/s): K_p = 3 deg/(deg/s) (a right roll rate commands left aileron)
+        actuator: 20 1/s
       - name: bank angle hold
         input: phi
         surface: aileron
@@ -198,7 +209,7 @@ conditions:
       - name: heading hold
         input: psi           # body heading (directional gyro)
         target: bank angle hold
-        gain: -0.5           # rad/rad: K_psi = 0.5 deg of bank per deg of heading error
+        gain: -0.25          # rad/rad: K_psi = 0.25 deg of bank per deg of heading error
       - name: localizer coupler
         input: localizer_error   # lambda = d/R (the book's 57.3 d/R deg), d right of the centreline positive
         target: heading hold

@@ -363,8 +363,8 @@ def _rk4_capture(m, gains: dict, R0: float, vg: float, t_out: np.ndarray, scale_
 
 
 def _lateral_independent(m, loops: dict[str, Loop], with_localizer: bool) -> control.StateSpace:
-    """Yaw damper (body r -> washout 3 s -> rudder servo 20), bank hold (phi -> aileron servo
-    20), heading hold phi_ref = g_psi (psi - psi_ref) and, with the localizer, psi_ref =
+    """Yaw damper (body r -> washout 3 s -> rudder servo 20), roll damper (body p) and bank
+    hold (phi) -> one aileron servo 20, heading hold phi_ref = g_psi (psi - psi_ref) and, with the localizer, psi_ref =
     g_loc C(s) y/R; psi' = r_body/cos(theta0), y' = V (cos(gamma0) psi + beta - sin(alpha0) phi)."""
     sa, ca_, ct = math.sin(m.alpha0), math.cos(m.alpha0), math.cos(m.theta0)
     ib, ip, ir, iphi = (m.states.index(s) for s in ("beta", "p", "r", "phi"))
@@ -375,23 +375,25 @@ def _lateral_independent(m, loops: dict[str, Loop], with_localizer: bool) -> con
     A[n + 1, ib], A[n + 1, iphi], A[n + 1, n] = m.V, -m.V * sa, m.V * math.cos(m.gamma0)
     B = np.zeros((n + 2, 2))
     B[:n] = m.B[:, [m.inputs.index("aileron"), m.inputs.index("rudder")]]
-    C = np.zeros((5, n + 2))
+    C = np.zeros((6, n + 2))
     C[0, ip], C[0, ir] = sa, ca_  # body yaw rate
     C[1, iphi], C[2, n], C[3, n + 1], C[4, ib] = 1.0, 1.0, 1.0, 1.0  # phi, psi, y; beta (read only)
+    C[5, ip], C[5, ir] = ca_, -sa  # body roll rate
     servo = _siso([SERVO], [1.0, SERVO])
-    G = control.ss(A, B, C, np.zeros((5, 2))) * control.append(servo, servo)
+    G = control.ss(A, B, C, np.zeros((6, 2))) * control.append(servo, servo)
     yd, bank, hdg = loops["yaw damper"], loops["bank angle hold"], loops["heading hold"]
     blocks = [_siso([yd.gain * 3.0, 0.0], [3.0, 1.0]), _siso([bank.gain], [1.0]), _siso([-bank.gain * hdg.gain], [1.0])]
-    rows = [[0, 1, 1, 0, 0], [1, 0, 0, 0, 0]]
+    rows = [[0, 1, 1, 0, 0, 1], [1, 0, 0, 0, 0, 0]]
     if with_localizer:
         loc = loops["localizer coupler"]
         k = bank.gain * hdg.gain * loc.gain / loc.beam.distance
         blocks.append(_siso(np.multiply(LOC_COMP[0], k), LOC_COMP[1]))
-        rows = [[0, 1, 1, 1, 0], [1, 0, 0, 0, 0]]
+        rows = [[0, 1, 1, 1, 0, 1], [1, 0, 0, 0, 0, 0]]
     else:
         blocks.append(_siso([0.0], [1.0]))
     blocks.append(_siso([0.0], [1.0]))  # beta is not fed back
-    K = _mix(rows, blocks)  # [aileron; rudder] from [r_b, phi, psi, y, beta]
+    blocks.append(_siso([loops["roll damper"].gain], [1.0]))
+    K = _mix(rows, blocks)  # [aileron; rudder] from [r_b, phi, psi, y, beta, p_b]
     return control.feedback(G, K, sign=+1)
 
 
@@ -401,8 +403,10 @@ def test_heading_hold_matches_an_independent_composition(aircraft, analyses):
     sys = _lateral_independent(ca.bare_models["lateral"], loops, with_localizer=False)
     want = control.poles(sys)
     got = np.linalg.eigvals(ca.models["lateral"].A)
-    # the independent system carries the unused cross-track integrator: one extra root at 0
+    # the independent system carries the unused cross-track integrator (one extra root at 0);
+    # the workbench gives the roll damper and the bank hold a servo each (one extra at -20)
     got = np.append(got, 0.0)
+    want = np.append(want, -SERVO)
     assert _match(got, want) < 1e-9
     assert max(np.linalg.eigvals(ca.models["lateral"].A).real) < 0
 
@@ -470,7 +474,8 @@ def test_localizer_hold_matches_an_independent_composition(aircraft, analyses):
     loops = {lp.name: lp for lp in aircraft.condition("localizer-hold").sas}
     sys = _lateral_independent(ca.bare_models["lateral"], loops, with_localizer=True)
     got = np.linalg.eigvals(ca.models["lateral"].A)
-    assert _match(got, control.poles(sys)) < 1e-9
+    want = np.append(control.poles(sys), -SERVO)  # the workbench's two aileron servos: one extra at -20
+    assert _match(got, want) < 1e-9
     assert max(got.real) < 0
 
 
