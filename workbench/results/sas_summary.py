@@ -8,7 +8,8 @@ root's damping has halved (digital_summary.py), the step and ramp responses (a d
 beside its continuous counterpart), a sampled loop's w′-plane Bode data, and — for the requirement that
 grades the loop's mode (the first evaluated finding on it, e.g. MIL-F-8785C 3.3.1.1 for a
 yaw damper) — the gain study of gain_study.py: Level ranges, the smallest Level-1 gain and the
-root locus. The report draws these numbers and computes none.
+root locus; for a glideslope or localizer loop, its range study (``beam``,
+:func:`workbench.dynamics.path.beam_summary`). The report draws these numbers and computes none.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import numpy as np
 
 from workbench.catalogue.records import Catalogue
 from workbench.dynamics.flare import flare_summary
+from workbench.dynamics.path import beam_summary
 from workbench.dynamics.sas import Loop, broken_loop, critical_sample_period, loop_margins
 from workbench.dynamics.step import time_responses
 from workbench.dynamics.transfer import _trim
@@ -129,6 +131,8 @@ def loop_summaries(
             d["flare"] = flare_summary(model, axis_loops, axis_loops.index(loop))
         if bl.T is not None:
             d["w_plane_bode"] = w_plane_bode(bl, loop.gain)
+        if loop.beam is not None:  # a glideslope or localizer loop: the range study (path.py)
+            d["beam"] = beam_summary(model, axis_loops, axis_loops.index(loop))
         if loop.gain == 0:  # `check` has no --range: the study is left out, with the reason
             d["study_note"] = NO_DEFAULT_RANGE + "; `workbench gain ... --range LO:HI` studies it"
         if aug.sample_period is not None:
