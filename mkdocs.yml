@@ -52,8 +52,6 @@ nav:
       - Reference: aircraft-file.md
       - Controls, engines, speeds and limits: aircraft-blocks.md
       - The embedded database: database.md
-  # the issue-19 pages slot in below "Augmentation": an "Autopilot modes" section
-  # (paths.md, vertical.md, modelogic.md), "Digital loops" (digital.md), "Pilot in the loop" (pilot.md)
   - Augmentation:
       - Feedback loops (sas): sas.md
       - The pilot's command path: command-path.md
@@ -61,6 +59,7 @@ nav:
       - Autopilot modes:
           - Modes and engage logic: modelogic.md
           - Longitudinal modes, flare, stick steering: vertical.md
+          - Glideslope, localizer and heading (path signals, beams): paths.md
       - Digital loops: digital.md
       - Pilot in the loop: pilot.md
   - The flexible airplane:
@@ -76,7 +75,6 @@ nav:
       - import-jsbsim: jsbsim.md
       - Dask clusters (--scheduler): dask.md
   - Requirements catalogue: catalogue.md
-  # "Schemas" (schemas.md) slots in here, beside the results document
   - Results contracts:
       - The results document: results.md
       - Schemas: schemas.md
@@ -87,7 +85,6 @@ nav:
   - Validation:
       - Validation suite: validation.md
       - Tests and benchmarks: tests.md
-  # "API" (api.md) slots in here, before the reference generated from the docstrings
   - Python API: api.md
   - Python reference: reference.md
   - Architecture: architecture.md

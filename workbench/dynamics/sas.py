@@ -78,7 +78,10 @@ period at which its dominant root's damping halves are :mod:`workbench.dynamics.
 
 from __future__ import annotations
 
+import collections
+import hashlib
 import math
+import pickle
 from dataclasses import dataclass
 from typing import Any
 
@@ -296,7 +299,35 @@ def _with_engine(model: LinearModel, loops: list[Loop]) -> tuple[LinearModel, li
     return plant, [engine, control.summing_junction(inputs=terms, output="throttle", name="sum_throttle")]
 
 
+#: open-loop interconnections already built, by (model, loops without their gains, signals):
+#: a gain study or a root following closes the same open loop at many gains, and building it
+#: (control.interconnect) costs far more than closing it
+_OPEN_LOOPS: collections.OrderedDict[bytes, control.StateSpace] = collections.OrderedDict()
+_OPEN_LOOPS_MAX = 128
+
+
+def _open_loop_key(model: LinearModel, loops: list[Loop], signals_out: tuple[str, ...]) -> bytes:
+    """What the interconnection depends on: the model's content and the loops but their gains."""
+    shape = [lp.model_dump_json(exclude={"gain"}) for lp in loops]
+    return hashlib.sha256(pickle.dumps((model, shape, signals_out), protocol=4)).digest()
+
+
 def open_loop(model: LinearModel, loops: list[Loop], signals_out: tuple[str, ...] = ()) -> control.StateSpace:
+    """The airframe with every loop's filter and actuator, the feedback paths open (built once
+    per model and loop structure: :func:`_build_open_loop`; the gains do not enter it)."""
+    key = _open_loop_key(model, loops, signals_out)
+    sys = _OPEN_LOOPS.get(key)
+    if sys is None:
+        sys = _build_open_loop(model, loops, signals_out)
+        _OPEN_LOOPS[key] = sys
+        if len(_OPEN_LOOPS) > _OPEN_LOOPS_MAX:
+            _OPEN_LOOPS.popitem(last=False)
+    else:
+        _OPEN_LOOPS.move_to_end(key)
+    return sys
+
+
+def _build_open_loop(model: LinearModel, loops: list[Loop], signals_out: tuple[str, ...] = ()) -> control.StateSpace:
     """The airframe with every loop's filter and actuator, the feedback paths open.
 
     Inputs: the pilot's surface commands ``pilot_<surface>`` (one per model input), then
