@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/aircraft.schema.json
 # Boeing 747-200 ("Airplane J") on approach with the textbook's path autopilot modes: a
 # glideslope coupler and a localizer coupler (Roskam, "Airplane Flight Dynamics and Automatic
 # Flight Controls", Part II, 11.6-11.8; /work/shared/reference/seed-methods.md 1.E.10-1.E.13,

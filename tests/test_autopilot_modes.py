@@ -63,14 +63,21 @@ COMPATIBLE = [
 #: a loop that each mode may close with the inputs the loader knows today (the first signal of
 #: the mode's list that is a loop input, driving the mode's first surface)
 GAIN = {"u": "-0.002 rad/(ft/s)", "h": "-0.0002 rad/ft", "theta": 0.3, "q": 0.3, "nz": "0.01 rad/g_load",
-        "alpha": 0.1, "r": 0.5, "beta": 0.1, "p": 0.1, "phi": 0.2}
+        "alpha": 0.1, "r": 0.5, "beta": 0.1, "p": 0.1, "phi": 0.2,
+        # path signals (a *_error loop gets a beam, :func:`_loop`)
+        "gamma": 0.1, "hdot": "0.002 rad/(ft/s)", "mach": 0.5, "psi": 0.2,
+        "glideslope_deviation": "-0.0002 rad/ft", "glideslope_error": -1.0,
+        "localizer_deviation": "0.0002 rad/ft", "localizer_error": 1.0}
 
 
 def _loop(mode: str, name: str | None = None) -> dict:
     spec = CAT.modes[mode]
     signal = next(s for s in spec.signals if s in INPUT_AXIS)
-    return {"name": name or mode, "input": signal, "surface": spec.surfaces[0], "gain": GAIN[signal],
+    loop = {"name": name or mode, "input": signal, "surface": spec.surfaces[0], "gain": GAIN[signal],
             "autopilot_mode": mode}
+    if signal.endswith("_error"):  # glideslope_error, localizer_error measure against a beam
+        loop["beam"] = {"angle": "2.5 deg", "distance": "20000 ft"}
+    return loop
 
 
 def _file(tmp_path: Path, sas: list[dict]) -> Path:
