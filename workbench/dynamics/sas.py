@@ -79,6 +79,7 @@ period at which its dominant root's damping halves are :mod:`workbench.dynamics.
 from __future__ import annotations
 
 import collections
+import functools
 import hashlib
 import math
 import pickle
@@ -425,12 +426,27 @@ class Augmented:
     open_matrices: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None  # z plane when digital
     gains: tuple[float, ...] = ()
 
+    @functools.cached_property
+    def _feedback_increment(self) -> np.ndarray | None:
+        """Bu G C when no loop feeds its command straight through to a measurement (D_uu = 0,
+        the usual case: every loop has an actuator or a filter with a lag): the closed loop is
+        then linear in the gains, and a root following needs no solve per step."""
+        assert self.open_matrices is not None
+        A, B, C, D = self.open_matrices
+        m = len(self.model.inputs)
+        if np.any(D[:, m:] != 0.0):
+            return None
+        return B[:, m:] @ np.diag(np.array(self.gains, dtype=float)) @ C
+
     def eigenvalues_scaled(self, s: float) -> np.ndarray:
         """s-plane roots with every loop gain scaled by ``s`` (0: bare airframe and loop elements)."""
         assert self.open_matrices is not None
         A, B, C, D = self.open_matrices
         m = len(self.model.inputs)
-        Acl, _ = _close_matrices(A, B, C, D, m, s * np.array(self.gains))
+        if self._feedback_increment is not None:  # no loop feeds through: A_cl = A + s Bu G C
+            Acl = A + s * self._feedback_increment
+        else:
+            Acl, _ = _close_matrices(A, B, C, D, m, s * np.array(self.gains))
         lam = np.linalg.eigvals(Acl)
         if self.sample_period is None:
             return lam

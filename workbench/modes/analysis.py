@@ -220,30 +220,41 @@ def _bare_models(ac: Aircraft, fc: FlightCondition) -> tuple[dict[str, LinearMod
     return models, missing
 
 
-def analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None = None) -> ConditionAnalysis:
+def analyse_condition(
+    ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None = None, memo: dict[Any, Any] | None = None
+) -> ConditionAnalysis:
     """Models and modes of one condition; with ``sas`` loops, the augmented ones (``gains``
-    overrides loop gains by loop name, for gain studies)."""
-    ca = _analyse_condition(ac, fc, gains)
+    overrides loop gains by loop name, for gain studies). ``memo`` (a dict the caller keeps for
+    one aircraft and condition, e.g. a gain study's) holds the bare models and modes and each
+    axis's closed loops by that axis's gains: a study of one loop re-closes only its own axis."""
+    ca = _analyse_condition(ac, fc, gains, {} if memo is None else memo)
     emit_warnings(ac, fc)  # the condition's input warnings, shown once it is analysed (not when it fails)
     return ca
 
 
-def _analyse_condition(ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None) -> ConditionAnalysis:
-    bare, missing = _bare_models(ac, fc)
-    bare_modes = {axis: _identify(ac, fc, axis, m) for axis, m in bare.items()}
+def _analyse_condition(
+    ac: Aircraft, fc: FlightCondition, gains: dict[str, float] | None, memo: dict[Any, Any]
+) -> ConditionAnalysis:
+    if "bare" not in memo:
+        bare, missing = _bare_models(ac, fc)
+        memo["bare"] = (bare, missing, {axis: _identify(ac, fc, axis, m) for axis, m in bare.items()})
+    bare, missing, bare_modes = memo["bare"]
+    bare, bare_modes = dict(bare), dict(bare_modes)  # the caller's copies; the memo keeps its own
     if not fc.sas and fc.command is None:
         return ConditionAnalysis(ac, fc, bare, bare_modes, missing)
     _check_loop_axes(ac, fc, bare)
-    augmented = {
-        axis: close_loops(ac, fc, axis, m, gains or {})
-        for axis, m in bare.items()
-        if any(lp.axis == axis for lp in fc.sas or ())
-    }
+    augmented: dict[str, Augmented] = {}
+    modes = dict(bare_modes)
+    for axis, m in bare.items():
+        axis_gains = tuple((lp.name, (gains or {}).get(lp.name, lp.gain)) for lp in fc.sas or () if lp.axis == axis)
+        if not axis_gains:
+            continue
+        key = ("closed", axis, axis_gains)
+        if key not in memo:
+            aug = close_loops(ac, fc, axis, m, gains or {})
+            memo[key] = (aug, identify_augmented(ac, fc, axis, aug, bare_modes[axis]))
+        augmented[axis], modes[axis] = memo[key]
     models = {axis: augmented[axis].model if axis in augmented else m for axis, m in bare.items()}
-    modes = {
-        axis: identify_augmented(ac, fc, axis, augmented[axis], bare_modes[axis]) if axis in augmented else ms
-        for axis, ms in bare_modes.items()
-    }
     command: dict[str, PilotResponse] = {}
     for axis in list(models):
         pr = close_command(ac, fc, axis, models[axis])

@@ -14,7 +14,7 @@ by the CLI (``workbench gain``) and the report.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -71,11 +71,14 @@ class _Grader:
     catalogue: Catalogue
     bl: Any = None
     open_divergent: int = 0
+    # the condition's bare analysis and its other axis, analysed once for every gain
+    # (modes.analysis.analyse_condition's memo)
+    memo: dict[Any, Any] = field(default_factory=dict)
 
     def finding(self, gain: float) -> dict[str, Any]:
 
         try:
-            ca = analyse_condition(self.ac, self.fc, {self.loop.name: gain})
+            ca = analyse_condition(self.ac, self.fc, {self.loop.name: gain}, self.memo)
         except InputError as exc:  # e.g. a sampled loop with a root on the negative real z axis
             return {"status": "not-evaluated", "level": None, "metric": None, "unit": None, "value": None,
                     "margin": None, "reason": exc.message}
