@@ -838,16 +838,20 @@ def _follow(eigs_at: Any, start: np.ndarray, steps: int = 60, max_evals: int = 4
     is halved while any root moves more than a quarter of its distance to its nearest
     (distinct) neighbour."""
     lam, s_prev, s, evals = start, 0.0, 1.0 / steps, 0
+    tight = 0.25 * np.maximum(_spacing(lam), 1e-9 * max(1.0, float(np.max(np.abs(lam)))))
     while s_prev < 1.0:
         new, _jump = _match(lam, eigs_at(s))
         evals += 1
         # each root may move a quarter of its own nearest neighbour's distance per step
-        tight = 0.25 * np.maximum(_spacing(lam), 1e-9 * max(1.0, float(np.max(np.abs(lam)))))
         if np.any(np.abs(new - lam) > tight) and s - s_prev > 1e-6 and evals < max_evals:
             s = 0.5 * (s + s_prev)
             continue
+        step = s - s_prev
         lam, s_prev = new, s
-        s = min(1.0, s_prev + 1.0 / steps)
+        tight = 0.25 * np.maximum(_spacing(lam), 1e-9 * max(1.0, float(np.max(np.abs(lam)))))
+        # the next step: twice the one just taken (where the roots crowd, the step stays short
+        # instead of halving down from the full step again), at most the full step
+        s = min(1.0, s_prev + min(1.0 / steps, 2.0 * step))
     return lam
 
 
