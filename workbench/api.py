@@ -314,13 +314,12 @@ def _written(outputs: list[tuple[str, str | bytes]]) -> list[str]:
 
 
 @dataclass(frozen=True, repr=False)
-class Sweep:
-    """The result of :func:`sweep`: the sweep document (``to_dict``), the table of points
-    (``table``), the envelope report (``report_html``); ``elapsed`` is the seconds the grid's
-    evaluation took."""
+class _GridRun:
+    """What :class:`Sweep` and :class:`Uncertainty` share: a document computed over a stack of
+    points (grid points or samples), its table of points and its report, written together."""
 
     document: dict[str, Any]
-    job: SweepJob
+    job: Any
     result: SweepResult
     catalogue: Catalogue
     elapsed: float
@@ -329,10 +328,49 @@ class Sweep:
         return copy.deepcopy(self.document)
 
     def to_json(self) -> str:
-        """The sweep document as ``workbench sweep --json`` writes it."""
+        """The document as the command's ``--json`` writes it."""
         from workbench.results.document import dumps
 
         return dumps(self.document)
+
+    def table(self) -> pd.DataFrame:
+        raise NotImplementedError
+
+    def report_html(self) -> str:
+        raise NotImplementedError
+
+    def report_name(self) -> str:
+        raise NotImplementedError
+
+    def _table_bytes(self, frame: pd.DataFrame) -> bytes:
+        raise NotImplementedError
+
+    def write(
+        self,
+        json: str | os.PathLike[str] | None = None,
+        table: str | os.PathLike[str] | None = None,
+        report: str | os.PathLike[str] | None = None,
+    ) -> list[str]:
+        """Write the document (``json``), the Parquet table (``table``) and the report into the
+        folder ``report``, as the command's ``--json --table --report`` do: all of them or
+        none. Returns the paths written."""
+        outputs: list[tuple[str, str | bytes]] = []
+        if json:
+            outputs.append((os.fspath(json), self.to_json()))
+        if table:
+            outputs.append((os.fspath(table), self._table_bytes(self.table())))
+        if report:
+            outputs.append((os.path.join(os.fspath(report), self.report_name()), self.report_html()))
+        return _written(outputs)
+
+
+@dataclass(frozen=True, repr=False)
+class Sweep(_GridRun):
+    """The result of :func:`sweep`: the sweep document (``to_dict``), the table of points
+    (``table``), the envelope report (``report_html``); ``elapsed`` is the seconds the grid's
+    evaluation took."""
+
+    job: SweepJob
 
     def table(self) -> pd.DataFrame:
         """One row per grid point: the flight condition, the swept metrics and each
@@ -355,25 +393,10 @@ class Sweep:
         what = f"{d['points']} points, {len(d['requirements'])} requirements"
         return f"<Sweep {d['aircraft']} {d['condition']['id']}: {what}>"
 
-    def write(
-        self,
-        json: str | os.PathLike[str] | None = None,
-        table: str | os.PathLike[str] | None = None,
-        report: str | os.PathLike[str] | None = None,
-    ) -> list[str]:
-        """Write the document (``json``), the Parquet table (``table``) and the report into the
-        folder ``report``, as ``workbench sweep --json --table --report`` does: all of them or
-        none. Returns the paths written."""
+    def _table_bytes(self, frame: pd.DataFrame) -> bytes:
         from workbench.sweep.document import table_bytes
 
-        outputs: list[tuple[str, str | bytes]] = []
-        if json:
-            outputs.append((os.fspath(json), self.to_json()))
-        if table:
-            outputs.append((os.fspath(table), table_bytes(self.table())))
-        if report:
-            outputs.append((os.path.join(os.fspath(report), self.report_name()), self.report_html()))
-        return _written(outputs)
+        return table_bytes(frame)
 
 
 def sweep(
@@ -422,25 +445,12 @@ def sweep(
 
 
 @dataclass(frozen=True, repr=False)
-class Uncertainty:
+class Uncertainty(_GridRun):
     """The result of :func:`uncertainty`: the uncertainty document (``to_dict``: P(Level) per
     requirement, the drivers, the pinned runs), the table of samples (``table``) and the
     report (``report_html``); ``elapsed``: the seconds the samples took."""
 
-    document: dict[str, Any]
     job: UncertaintyJob
-    result: SweepResult
-    catalogue: Catalogue
-    elapsed: float
-
-    def to_dict(self) -> dict[str, Any]:
-        return copy.deepcopy(self.document)
-
-    def to_json(self) -> str:
-        """The document as ``workbench uncertainty --json`` writes it."""
-        from workbench.results.document import dumps
-
-        return dumps(self.document)
 
     def table(self) -> pd.DataFrame:
         """One row per sample: its inputs, the swept metrics and each requirement's status,
@@ -461,24 +471,10 @@ class Uncertainty:
         d = self.document
         return f"<Uncertainty {d['aircraft']} {d['condition']}: {d['samples']} samples, seed {d['seed']}>"
 
-    def write(
-        self,
-        json: str | os.PathLike[str] | None = None,
-        table: str | os.PathLike[str] | None = None,
-        report: str | os.PathLike[str] | None = None,
-    ) -> list[str]:
-        """Write the document, the Parquet table and the report into the folder ``report``
-        (as ``workbench uncertainty``): all of them or none. Returns the paths written."""
+    def _table_bytes(self, frame: pd.DataFrame) -> bytes:
         from workbench.uncertainty.document import table_bytes
 
-        outputs: list[tuple[str, str | bytes]] = []
-        if json:
-            outputs.append((os.fspath(json), self.to_json()))
-        if table:
-            outputs.append((os.fspath(table), table_bytes(self.table())))
-        if report:
-            outputs.append((os.path.join(os.fspath(report), self.report_name()), self.report_html()))
-        return _written(outputs)
+        return table_bytes(frame)
 
 
 def _pin_drivers(doc: dict[str, Any], job: UncertaintyJob, workers: int, scheduler: str | None) -> None:
