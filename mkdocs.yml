@@ -21,6 +21,7 @@ theme:
 hooks:
   - docs/_hooks/validation.py
   - docs/_hooks/commands.py
+  - docs/_hooks/examples.py
 plugins:
   - search
   - mkdocstrings:
@@ -85,6 +86,8 @@ nav:
   - Validation:
       - Validation suite: validation.md
       - Tests and benchmarks: tests.md
-  - Python API: api.md
+  - Python API:
+      - The API: api.md
+      - Worked examples: examples.md
   - Python reference: reference.md
   - Architecture: architecture.md

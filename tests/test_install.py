@@ -128,3 +128,24 @@ def test_wheel_installs_in_a_fresh_venv(tmp_path):
     where = subprocess.run([str(python), "-c", "import workbench; print(workbench.__file__)"], cwd=away, env=env,
                            capture_output=True, text=True, check=True).stdout
     assert where.startswith(site) and str(ROOT) not in where
+    # a notebook-style script on the documented API alone: load, check, frames, sweep, report;
+    # its check is the command's JSON byte for byte
+    notebook = (
+        "import workbench\n"
+        "ac = workbench.load_aircraft('navion')\n"
+        "results = workbench.check(ac)\n"
+        "open('api.json', 'w').write(results.to_json())\n"
+        "frame = results.findings_frame()\n"
+        "assert {'requirement', 'status', 'level', 'value', 'unit', 'page'} <= set(frame.columns)\n"
+        "assert len(frame) == sum(len(c['findings']) for c in results.to_dict()['conditions'])\n"
+        "assert len(results.metrics_frame()) > 0\n"
+        "sw = workbench.sweep(ac, 'nominal-ND', 'speed=150ft/s:250ft/s:3')\n"
+        "assert len(sw.table()) == 3\n"
+        "rep = workbench.report(ac, 'reports')\n"
+        "print([f.html.name for f in rep.files])\n"
+    )
+    r = subprocess.run([str(python), "-c", notebook], cwd=away, env=env, capture_output=True, text=True,
+                       timeout=SUBPROCESS_LIMIT)
+    assert r.returncode == 0, r.stderr
+    assert (away / "api.json").read_bytes() == (away / "navion.json").read_bytes()
+    assert "navion.html" in r.stdout
