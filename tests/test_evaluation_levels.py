@@ -15,12 +15,20 @@ import pytest
 from workbench.aircraft.database import embedded_path
 from workbench.aircraft.loader import load_aircraft
 from workbench.catalogue.records import load_catalogue
-from workbench.results.document import results_document
+from workbench.modes.analysis import analyse_condition
+from workbench.results.document import condition_findings, results_document
 
 
 @cache
 def _doc(aircraft: str) -> dict:
-    return json.loads(json.dumps(results_document(load_aircraft(embedded_path(aircraft)), catalogue=load_catalogue())))
+    """The aircraft's findings and metrics per condition, as the results document has them
+    (results.document.condition_findings: the document's own grading, without the loop studies)."""
+    ac, cat = load_aircraft(embedded_path(aircraft)), load_catalogue()
+    conditions = []
+    for fc in ac.conditions:
+        findings, metrics = condition_findings(analyse_condition(ac, fc), cat)
+        conditions.append({"id": fc.id, "findings": findings, "metrics": metrics})
+    return json.loads(json.dumps({"conditions": conditions}))
 
 
 def _finding(aircraft: str, condition: str, requirement: str) -> tuple[dict, dict]:

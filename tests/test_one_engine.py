@@ -17,7 +17,7 @@ from workbench.catalogue.records import load_catalogue
 from workbench.dynamics.linear_model import lateral, longitudinal
 from workbench.dynamics.nondimensional import converted_condition
 from workbench.modes.analysis import analyse_condition
-from workbench.results.document import condition_results
+from workbench.results.document import condition_findings
 from workbench.sweep.grid import Vary, make_grid, points, sweep_condition
 from workbench.sweep.models import lateral as stacked_lateral
 from workbench.sweep.models import longitudinal as stacked_longitudinal
@@ -127,7 +127,7 @@ def test_own_point_equals_check(path, cid):
         assert flight["CL"] == given.aero["CL"]
     elif given.dimensional is not None:  # the converted set's trim CL
         assert flight["CL"] == converted_condition(ac, given).aero["CL"]
-    check = {f["requirement"]: f for f in condition_results(analyse_condition(ac, given), _CATALOGUE)["findings"]}
+    check = {f["requirement"]: f for f in condition_findings(analyse_condition(ac, given), _CATALOGUE)[0]}
     differ = []
     for rid, ra in res.findings.items():
         f = check[rid]

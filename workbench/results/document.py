@@ -35,6 +35,7 @@ from workbench.modes.analysis import AXES, ConditionAnalysis, analyse, analyse_c
 __all__ = [
     "results_document",
     "condition_results",
+    "condition_findings",
     "dumps",
     "loads",
     "decode_infinities",
@@ -100,14 +101,26 @@ def _derivative_form(fc: FlightCondition) -> str:
     return f"dimensional/{(fc.dimensional or {}).get('axes')}"
 
 
+def _graded(ca: ConditionAnalysis, catalogue: Catalogue | None, cache: dict) -> tuple[dict, Any, list[dict]]:
+    """The condition's metrics, its catalogue context and its findings (none without a catalogue)."""
+    metrics = compute_metrics(ca, cache)
+    ctx = condition_context(ca, metrics)
+    findings = evaluate_condition(catalogue, ca.aircraft.basis, ctx) if catalogue is not None else []
+    return metrics, ctx, findings
+
+
+def condition_findings(ca: ConditionAnalysis, catalogue: Catalogue) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """The findings of an analysed condition and its metrics (``{name: {value, unit, ...}}``):
+    the ``findings`` and ``metrics`` of :func:`condition_results`, without the sections that
+    study the condition further (loops' gain studies, pilot loops, aeroelastic curves)."""
+    metrics, _ctx, findings = _graded(ca, catalogue, {})
+    return findings, {name: m.as_dict() for name, m in metrics.items()}
+
+
 def condition_results(ca: ConditionAnalysis, catalogue: Catalogue | None = None) -> dict[str, Any]:
     fc = ca.condition
     cache: dict = {}
-    metrics = compute_metrics(ca, cache)
-    findings = []
-    ctx = condition_context(ca, metrics)
-    if catalogue is not None:
-        findings = evaluate_condition(catalogue, ca.aircraft.basis, ctx)
+    metrics, ctx, findings = _graded(ca, catalogue, cache)
     modes, notes = _modes(ca.modes)
     out = {
         "id": fc.id,
