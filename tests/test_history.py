@@ -173,8 +173,12 @@ def test_no_history_yet(tmp_path, capsys):
 # -------------------------------------------------------------- concurrency
 
 
-def test_second_writer_waits_for_the_first(tmp_path):
+def test_second_writer_waits_for_the_first(tmp_path, doc):
     h = tmp_path / "h.sqlite"
+    # the history exists, so both writers take its write lock (BEGIN IMMEDIATE); a history that
+    # does not exist yet is made in a side file and renamed, which holds no lock on the path
+    # (test_two_writers_create_a_new_history_at_once covers that race)
+    record_run(h, [doc], "check")
     marker = tmp_path / "in-transaction"
     first = _check_record(h, WORKBENCH_TEST_HISTORY_PAUSE=str(marker), WORKBENCH_TEST_HISTORY_PAUSE_SECONDS="3")
     _wait_for(marker, first)
@@ -182,8 +186,8 @@ def test_second_writer_waits_for_the_first(tmp_path):
     out1, err1 = first.communicate(timeout=SUBPROCESS_LIMIT)
     out2, err2 = second.communicate(timeout=SUBPROCESS_LIMIT)
     assert first.returncode == 0 and second.returncode == 0, (err1, err2)
-    assert "recorded run 1" in out1 and "recorded run 2" in out2
-    assert [r.id for r in list_runs(h)] == [1, 2] and _integrity(h) == "ok"
+    assert "recorded run 2" in out1 and "recorded run 3" in out2
+    assert [r.id for r in list_runs(h)] == [1, 2, 3] and _integrity(h) == "ok"
 
 
 def test_two_writers_create_a_new_history_at_once(tmp_path, doc):
