@@ -13,6 +13,7 @@ from workbench.files import write_atomic
 
 from .common import (
     catalogue_option,
+    echo_written,
     history_option,
     history_usable,
     record_docs,
@@ -79,8 +80,7 @@ def audit_cmd(
     for path, text in texts:
         write_atomic(path, text)
     click.echo(result.summary(), nl=False)
-    for path, _text in texts:
-        click.echo(f"wrote {path}")
+    echo_written([path for path, _text in texts])
     if note:
         click.echo(note)
     return result.exit_code

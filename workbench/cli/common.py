@@ -25,7 +25,10 @@ __all__ = [
     "workers_option",
     "where_run",
     "check_output",
+    "check_stack_outputs",
     "ProgressBar",
+    "count_progress",
+    "echo_written",
 ]
 
 EXIT_INPUT = 2
@@ -159,3 +162,24 @@ class ProgressBar:
     def __exit__(self, *exc: Any) -> None:
         if self._bar is not None:
             self._bar.__exit__(*exc)
+
+
+def check_stack_outputs(json_out: str | None, table_out: str | None, report_dir: str | None) -> None:
+    """The outputs of a command over a stack of points (``sweep``, ``uncertainty``), checked
+    before anything is computed: the ``--json`` and ``--table`` files, the ``--report`` folder."""
+    for path, option in ((json_out, "--json"), (table_out, "--table")):
+        check_output(path, option)
+    check_output(report_dir, "--report", folder=True)
+
+
+def count_progress(label: str, quiet: bool) -> ProgressBar:
+    """The bar of a command over a stack of points: ``label``, the bar, done of total, elapsed."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+
+    columns = (TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    return ProgressBar(*columns, description=label, quiet=quiet)
+
+
+def echo_written(paths: list[str]) -> None:
+    for path in paths:
+        click.echo(f"wrote {path}")

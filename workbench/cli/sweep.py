@@ -10,9 +10,10 @@ from workbench import api
 from workbench.report.typeset import quantity_text
 
 from .common import (
-    ProgressBar,
     catalogue_option,
-    check_output,
+    check_stack_outputs,
+    count_progress,
+    echo_written,
     scheduler_option,
     where_run,
     workers_option,
@@ -116,14 +117,9 @@ def sweep_cmd(
     catalogue_dir: str | None,
 ) -> None:
     """Evaluate the requirements of AIRCRAFT's CONDITION over a grid of speed, altitude, weight and cg."""
-    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
-
     where = where_run(workers, scheduler)
-    for path, option in ((json_out, "--json"), (table_out, "--table")):
-        check_output(path, option)
-    check_output(report_dir, "--report", folder=True)
-    columns = (TextColumn("sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with ProgressBar(*columns, description="sweep", quiet=quiet) as bar:
+    check_stack_outputs(json_out, table_out, report_dir)
+    with count_progress("sweep", quiet) as bar:
         result = api.sweep(
             aircraft, condition, varies, cg_ref=cg_ref, bare=bare, catalogue=catalogue_dir, workers=workers,
             scheduler=scheduler, progress=bar.advance,
@@ -135,5 +131,4 @@ def sweep_cmd(
     click.echo(
         f"evaluated in {result.elapsed:.2f} s ({size / max(result.elapsed, 1e-9):,.0f} points/s, {where})", err=True
     )
-    for path in written:
-        click.echo(f"wrote {path}")
+    echo_written(written)

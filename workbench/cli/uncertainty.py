@@ -10,9 +10,10 @@ import click
 from workbench import api
 
 from .common import (
-    ProgressBar,
     catalogue_option,
-    check_output,
+    check_stack_outputs,
+    count_progress,
+    echo_written,
     scheduler_option,
     where_run,
     workers_option,
@@ -73,14 +74,9 @@ def uncertainty_cmd(
     catalogue_dir: str | None,
 ) -> None:
     """Monte Carlo of AIRCRAFT's CONDITION over its uncertain inputs: P(Level) per requirement and its drivers."""
-    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
-
     where = where_run(workers, scheduler)
-    for path, option in ((json_out, "--json"), (table_out, "--table")):
-        check_output(path, option)
-    check_output(report_dir, "--report", folder=True)
-    columns = (TextColumn("samples"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with ProgressBar(*columns, description="samples", quiet=quiet) as bar:
+    check_stack_outputs(json_out, table_out, report_dir)
+    with count_progress("samples", quiet) as bar:
         result = api.uncertainty(
             aircraft, condition, varies, samples=samples, seed=seed, catalogue=catalogue_dir, workers=workers,
             scheduler=scheduler, progress=bar.advance,
@@ -90,5 +86,4 @@ def uncertainty_cmd(
         click.echo(line)
     elapsed = result.elapsed
     click.echo(f"evaluated in {elapsed:.2f} s ({samples / max(elapsed, 1e-9):,.0f} samples/s, {where})", err=True)
-    for path in written:
-        click.echo(f"wrote {path}")
+    echo_written(written)

@@ -116,6 +116,20 @@ def _unity_feedback(lp: Loop) -> bool:
     return lp.input != "h" and h.num[0][0].size == 1 and h.den[0][0].size == 1 and h.num[0][0][0] == h.den[0][0][0]
 
 
+def _step_metrics(info: dict[str, Any], y_ss: float, unit: str, peak_note: str) -> dict[str, Any]:
+    """The step metrics of ``control.step_info`` with their units, in the results' order."""
+    return {
+        "rise_time": _q(info["RiseTime"], "s"),
+        "settling_time": _q(info["SettlingTime"], "s"),
+        "settling_threshold": {"value": 2.0, "unit": "%"},
+        "overshoot": _q(info["Overshoot"], "%"),
+        "peak": {**_q(info["Peak"], unit), "note": peak_note},
+        "peak_time": _q(info["PeakTime"], "s"),
+        "steady_state_value": _q(y_ss, unit),
+        "steady_state_error": _q(1.0 - y_ss, unit),
+    }
+
+
 def _error_constants(model: LinearModel, loops: list[Loop], index: int) -> dict[str, Any]:
     """Type and K_P, K_V, K_A of L = -gain·(u_k -> y_k) when H(0) = 1 (unity feedback at DC);
     of the pulse transfer function L(z) when the loops are sampled."""
@@ -194,14 +208,7 @@ def step_summary(model: LinearModel, loops: list[Loop], index: int) -> dict[str,
     return {
         **head,
         "evaluated": True,
-        "rise_time": _q(info["RiseTime"], "s"),
-        "settling_time": _q(info["SettlingTime"], "s"),
-        "settling_threshold": {"value": 2.0, "unit": "%"},
-        "overshoot": _q(info["Overshoot"], "%"),
-        "peak": {**_q(info["Peak"], unit), "note": "absolute peak value, max |y| (control.step_info)"},
-        "peak_time": _q(info["PeakTime"], "s"),
-        "steady_state_value": _q(y_ss, unit),
-        "steady_state_error": _q(1.0 - y_ss, unit),
+        **_step_metrics(info, y_ss, unit, "absolute peak value, max |y| (control.step_info)"),
         "error_constants": _error_constants(model, loops, index),
         "time": {"value": [float(x) for x in t[keep]], "unit": "s"},
         "response": {"value": [float(x) for x in y[keep]], "unit": unit},
@@ -261,14 +268,7 @@ def _digital_step(model: LinearModel, loops: list[Loop], index: int, head: dict[
     out = {
         **head,
         "evaluated": True,
-        "rise_time": _q(info["RiseTime"], "s"),
-        "settling_time": _q(info["SettlingTime"], "s"),
-        "settling_threshold": {"value": 2.0, "unit": "%"},
-        "overshoot": _q(info["Overshoot"], "%"),
-        "peak": {**_q(info["Peak"], unit), "note": "absolute peak value at the samples, max |y(nT)|"},
-        "peak_time": _q(info["PeakTime"], "s"),
-        "steady_state_value": _q(y_ss, unit),
-        "steady_state_error": _q(1.0 - y_ss, unit),
+        **_step_metrics(info, y_ss, unit, "absolute peak value at the samples, max |y(nT)|"),
         "error_constants": _error_constants(model, loops, index),
         "time": {"value": ts, "unit": "s", "note": "the sample instants nT" + (
             "" if len(ts) == len(t) else f" (every {int(round((ts[1] - ts[0]) / T))}-th sample kept)")},

@@ -509,17 +509,22 @@ def bode_chart(loop: dict[str, Any], title: str) -> Figure:
         am.axvline(wgc, color="#1a7f37", lw=0.6, ls=":")
     else:
         ap.plot([], [], color="#1a7f37", label="PM: no gain crossover")
+    _finish_bode(am, ap, w, "frequency  [rad/s]", title)
+    return fig
+
+
+def _finish_bode(am: Any, ap: Any, freqs: Any, xlabel: str, title: str) -> None:
+    """Labels, decade ticks, limits, legends and grid of a Bode figure's magnitude and phase axes."""
     am.set_ylabel("magnitude  [dB]")
     ap.set_ylabel("phase  [deg]")
-    ap.set_xlabel("frequency  [rad/s]")
-    _plain_log(ap.xaxis, _decades(w))
-    ap.set_xlim(w[0], w[-1])
+    ap.set_xlabel(xlabel)
+    _plain_log(ap.xaxis, _decades(freqs))
+    ap.set_xlim(freqs[0], freqs[-1])
     am.set_title(title)
     am.legend(loc="best", fontsize=7)
     ap.legend(loc="best", fontsize=7)
     for a in (am, ap):
         a.grid(True, color="#eee", lw=0.5, which="both")
-    return fig
 
 
 def step_chart(loop: dict[str, Any], title: str) -> Figure:
@@ -872,13 +877,5 @@ def w_plane_bode_chart(loop: dict[str, Any], title: str) -> Figure:
     T = wb["sample_period"]["value"]
     for a in (am, ap):
         a.axvline(2.0 / T, color="#999", lw=0.8, ls=":")
-        a.grid(True, color="#eee", lw=0.5, which="both")
-    am.set_ylabel("magnitude  [dB]")
-    ap.set_ylabel("phase  [deg]")
-    ap.set_xlabel("w′ frequency ν  [rad/s]   (dotted: ν = 2/T)")
-    _plain_log(ap.xaxis, _decades(nu))
-    ap.set_xlim(nu[0], nu[-1])
-    am.set_title(title)
-    am.legend(loc="best", fontsize=7)
-    ap.legend(loc="best", fontsize=7)
+    _finish_bode(am, ap, nu, "w′ frequency ν  [rad/s]   (dotted: ν = 2/T)", title)
     return fig
